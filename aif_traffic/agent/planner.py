@@ -1,0 +1,116 @@
+"""Cross-entropy method over action sequences with continuous and discrete parts.
+
+Continuous dimensions are sampled from, and refitted as, independent Gaussians per horizon
+step; discrete dimensions (gaze) as categoricals per step.  The two are refitted separately from
+the same elite set (the paper's "separately fitting the discrete and continuous variables").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from aif_traffic.agent.model import ActionSpace
+
+
+@dataclass(frozen=True)
+class CEMConfig:
+    """Planner sizes (Algorithm 1: M plans, top x % retained, K iterations)."""
+
+    horizon: int = 20  # steps
+    plans: int = 128  # M
+    elites: float = 0.1  # x, fraction of plans retained
+    iterations: int = 5  # K
+    include_mean: bool = True  # evaluate the current mean as one of the M plans (iCEM)
+    keep_elites: bool = True  # previous iteration's elites compete again (iCEM elite reuse)
+
+    @property
+    def n_elites(self) -> int:
+        return max(2, int(round(self.elites * self.plans)))
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """The final plan distribution: mean (horizon, action_dim) and the action to execute."""
+
+    mean: np.ndarray
+    action: np.ndarray
+
+
+class CEMPlanner:
+    """CEM with a warm start from the previous solution shifted by one step."""
+
+    def __init__(self, space: ActionSpace, config: CEMConfig):
+        self.space = space
+        self.config = config
+        self._cont = np.flatnonzero(space.continuous)
+        self._disc = np.flatnonzero(~space.continuous)
+        self._low = np.array(space.low, dtype=float)
+        self._high = np.array(space.high, dtype=float)
+        self._init_std = np.where(self._high > self._low, np.array(space.init_std, dtype=float), 0.0)
+        self._kmax = max([space.categories[i] for i in self._disc], default=1)
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the previous solution (zero mean, uniform categoricals)."""
+        h = self.config.horizon
+        self._mean = np.clip(np.zeros((h, len(self._cont))), self._low[self._cont], self._high[self._cont])
+        self._probs = np.zeros((h, len(self._disc), self._kmax))
+        for j, i in enumerate(self._disc):
+            self._probs[:, j, : self.space.categories[i]] = 1.0 / self.space.categories[i]
+
+    def _sample(self, mean, std, probs, rng) -> np.ndarray:
+        m, h = self.config.plans, self.config.horizon
+        plans = np.empty((m, h, self.space.dim))
+        if len(self._cont):
+            noise = rng.standard_normal((m, h, len(self._cont)))
+            plans[..., self._cont] = np.clip(mean + std * noise, self._low[self._cont], self._high[self._cont])
+        if len(self._disc):
+            u = rng.random((m, h, len(self._disc)))
+            cdf = np.cumsum(probs, axis=-1)
+            plans[..., self._disc] = np.minimum((u[..., None] >= cdf).sum(axis=-1), self._kmax - 1)
+        return plans
+
+    def plan(self, evaluate: Callable[[np.ndarray], np.ndarray], rng: np.random.Generator) -> PlanResult:
+        """Run K CEM iterations.
+
+        evaluate: (plans, horizon, action_dim) -> (plans,) expected free energy (lower is better).
+        """
+        mean = self._mean.copy()
+        std = np.broadcast_to(self._init_std[self._cont], mean.shape).copy()
+        probs = self._probs.copy()
+        n_e = self.config.n_elites
+        elite, elite_g = None, None
+        for _ in range(self.config.iterations):
+            plans = self._sample(mean, std, probs, rng)
+            if self.config.include_mean:
+                plans[0, :, self._cont] = mean.T
+                plans[0, :, self._disc] = probs.argmax(axis=-1).T
+            g = evaluate(plans)
+            if elite is not None and self.config.keep_elites:
+                plans, g = np.concatenate([plans, elite]), np.concatenate([g, elite_g])
+            order = np.argsort(g, kind="stable")[:n_e]
+            elite, elite_g = plans[order], g[order]
+            if len(self._cont):
+                mean = elite[..., self._cont].mean(axis=0)
+                std = elite[..., self._cont].std(axis=0)
+            if len(self._disc):
+                onehot = elite[..., self._disc, None] == np.arange(self._kmax)
+                probs = onehot.mean(axis=0)
+        self._remember(mean, probs)
+        full = np.empty((self.config.horizon, self.space.dim))
+        full[:, self._cont] = mean
+        full[:, self._disc] = probs.argmax(axis=-1)
+        return PlanResult(mean=full, action=full[0].copy())
+
+    def _remember(self, mean: np.ndarray, probs: np.ndarray) -> None:
+        """Warm start for the next decision: shift by one step, repeat the last one."""
+        self._mean = np.concatenate([mean[1:], mean[-1:]], axis=0)
+        shifted = np.concatenate([probs[1:], probs[-1:]], axis=0)
+        uniform = np.zeros_like(shifted)
+        for j, i in enumerate(self._disc):
+            uniform[:, j, : self.space.categories[i]] = 1.0 / self.space.categories[i]
+        # keep discrete parts explorable: a categorical that collapsed to one value never recovers
+        self._probs = 0.5 * shifted + 0.5 * uniform

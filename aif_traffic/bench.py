@@ -1,0 +1,101 @@
+"""Decision-latency benchmark at the default sizes (``aif-traffic bench``).
+
+Run it through the CLI, which starts this module in a child process with one BLAS/OpenMP
+thread, so the figure is the cost of one core.  Timing is measured here and never asserted in tests.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from aif_traffic.adapters import make_world
+from aif_traffic.agent import ActiveInferenceAgent
+from aif_traffic.models import agent_config, make_model
+from aif_traffic.scenario import load_scenario
+
+SCENARIOS = {"occlusion": "occlusion_1c.toml"}
+THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
+
+
+def scenarios_dir() -> Path:
+    here = Path(__file__).resolve().parent.parent / "scenarios"
+    return here if here.is_dir() else Path.cwd() / "scenarios"
+
+
+def time_decisions(scenario, seed: int = 0, merge: bool = True, max_decisions: int | None = None) -> dict:
+    """Drive one episode and time every ``act`` call; returns latency statistics."""
+    world = make_world(scenario)
+    agent = ActiveInferenceAgent(make_model(scenario), dataclasses.replace(agent_config(scenario), merge_identical=merge), seed)
+    obs = world.reset(seed)
+    agent.reset(obs)
+    times, unique = [], []
+    n = scenario.steps + 1 if max_decisions is None else min(max_decisions, scenario.steps + 1)
+    try:
+        for step in range(n):
+            start = time.perf_counter()
+            action, diag = agent.act(obs)
+            times.append(time.perf_counter() - start)
+            unique.append(diag.unique_particles)
+            if step < n - 1:
+                obs = world.step(action)
+    finally:
+        world.close()
+    ms = np.array(times) * 1e3
+    cfg = agent_config(scenario)
+    steps = cfg.cem.plans * cfg.planning_particles * cfg.cem.horizon * cfg.cem.iterations
+    return {
+        "median_ms": round(float(np.median(ms)), 3),
+        "p90_ms": round(float(np.percentile(ms, 90)), 3),
+        "decisions": len(ms),
+        "particle_steps": steps,
+        "ns_per_particle_step": round(float(np.median(ms)) * 1e6 / steps, 3),
+        "rolled_out_particles": int(np.median(unique)),
+        "sizes": {"plans": cfg.cem.plans, "planning_particles": cfg.planning_particles, "horizon": cfg.cem.horizon,
+                  "iterations": cfg.cem.iterations, "belief_particles": cfg.belief_particles},
+    }
+
+
+def run_bench(quick: bool = False) -> dict:
+    """Latency per model at the defaults, for both entropy estimators, and (unless ``quick``) the
+    unmerged reference that rolls out every planning particle and compares them pairwise."""
+    out: dict = {}
+    for model, filename in SCENARIOS.items():
+        path = scenarios_dir() / filename
+        scenario = load_scenario(path)
+        result = time_decisions(scenario)
+        result["scenario"] = scenario.name
+        result["estimator"] = scenario.planner.epistemic
+        variants = {}
+        for est in ("kde", "exact"):
+            s = load_scenario(path, [f"planner.epistemic=\"{est}\""])
+            variants[est] = time_decisions(s)
+            if not quick:  # the pairwise reference over all planning particles: seconds per decision
+                variants[f"{est}_unmerged"] = time_decisions(s, merge=False, max_decisions=2)
+        result["variants"] = {k: {"median_ms": v["median_ms"], "p90_ms": v["p90_ms"],
+                                  "rolled_out_particles": v["rolled_out_particles"]} for k, v in variants.items()}
+        out[model] = result
+    out["machine"] = {"cpu": _cpu_model(), "python": platform.python_version(), "numpy": np.__version__,
+                      "threads": {v: os.environ.get(v, "") for v in THREAD_VARS}}
+    return out
+
+
+def _cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+if __name__ == "__main__":
+    sys.stdout.write(json.dumps(run_bench(quick="--quick" in sys.argv), indent=2) + "\n")

@@ -1,0 +1,185 @@
+"""``aif-traffic``: run scenarios, draw the paper's figures, validate files, benchmark.
+
+Errors in scenario files or overrides print one line naming the file, the key and what was
+expected, and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from aif_traffic.scenario import ScenarioError, load_scenario
+
+EXIT_USAGE = 2
+
+
+def _progress(done: int, total: int) -> None:
+    width = 30
+    filled = int(width * done / total)
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def cmd_run(args) -> int:
+    from aif_traffic.runner import output_path, run_scenario
+
+    scenario = load_scenario(args.scenario, args.set)
+    seed = scenario.seed if args.seed is None else args.seed
+    traj = run_scenario(scenario, seed=seed, backend=args.backend)
+    csv = traj.to_csv(output_path(args.out, scenario, traj.backend, seed))
+    print(csv)
+    for key, value in traj.metrics.items():
+        print(f"  {key:>14} = {value:.3f}" if isinstance(value, float) else f"  {key:>14} = {value}")
+    print(f"  decision median {traj.timing['decision_median_ms']:.1f} ms over {traj.timing['decisions']} steps")
+    return 0
+
+
+def cmd_plot(args) -> int:
+    from aif_traffic import io, plots
+
+    runs = [(Path(p).stem if len(args.runs) == 1 else str(Path(p).with_suffix("")), io.read_csv(p)[1]) for p in args.runs]
+    out = args.out or str(Path(args.runs[0]).with_suffix(".png"))
+    if len(runs) == 1:
+        print(plots.plot_occlusion_run(runs[0][1], out, title=str(Path(args.runs[0]))))
+    else:
+        print(plots.plot_runs(runs, out))
+    return 0
+
+
+def cmd_epistemic_map(args) -> int:
+    import numpy as np
+
+    from aif_traffic import plots
+    from aif_traffic.affordance import epistemic_affordance
+
+    scenario = load_scenario(args.scenario, args.set)
+    half = scenario.world.lane_width / 2.0
+    far = max([o.x + o.length for o in scenario.world.occluders] + [s.x for s in scenario.world.pedestrian_sites])
+    amap = epistemic_affordance(scenario, np.arange(scenario.ego.x, far + 0.01, args.step), np.linspace(-half, half, 25))
+    out = args.out or f"{scenario.name}_epistemic_map.png"
+    print(plots.plot_affordance(amap, scenario, out))
+    print(f"  epistemic value per observation: min {amap.value.min():.2f}, max {amap.value.max():.2f} nats "
+          f"({amap.estimator}); gap {amap.value.max() - amap.value.min():.2f}")
+    return 0
+
+
+def cmd_reproduce(args) -> int:
+    from aif_traffic.reproduce import reproduce
+
+    scen_dir = Path(args.scenarios)
+    result = reproduce(scen_dir, Path(args.out), quick=args.quick, workers=args.workers or os.cpu_count() or 1,
+                       progress=None if args.quiet else _progress)
+    for f in result["figures"]:
+        print(f)
+    print(result["summary"])
+    print(Path(result["summary"]).read_text(), end="")
+    return 0
+
+
+def cmd_validate(args) -> int:
+    for path in args.scenarios:
+        s = load_scenario(path, args.set)
+        print(f"ok {path} ({s.name}: model {s.model}, {s.duration} s, {len(s.world.occluders)} occluders, "
+              f"{len(s.world.pedestrian_sites)} sites)")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    env = dict(os.environ)
+    from aif_traffic.bench import THREAD_VARS
+
+    for var in THREAD_VARS:
+        env[var] = "1"
+    cmd = [sys.executable, "-m", "aif_traffic.bench"] + (["--quick"] if args.quick else [])
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if proc.returncode != 0:
+        sys.stderr.write(proc.stderr)
+        return proc.returncode
+    result = json.loads(proc.stdout)
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"CPU: {result['machine']['cpu']}, one thread")
+    for model, r in result.items():
+        if model == "machine":
+            continue
+        s = r["sizes"]
+        print(f"{model} ({r['scenario']}, {r['estimator']}): median {r['median_ms']:.1f} ms, p90 {r['p90_ms']:.1f} ms "
+              f"per decision; {s['plans']} plans x {s['planning_particles']} particles x {s['horizon']} steps x "
+              f"{s['iterations']} iterations = {r['particle_steps']} particle-steps, "
+              f"{r['ns_per_particle_step']:.2f} ns each")
+        for name, v in r["variants"].items():
+            print(f"    {name:>14}: median {v['median_ms']:8.1f} ms, p90 {v['p90_ms']:8.1f} ms, "
+                  f"{v['rolled_out_particles']} particles rolled out")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="aif-traffic", description=__doc__.splitlines()[0])
+    p.add_argument("-v", "--verbose", action="store_true", help="log progress (INFO)")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def add_set(q):
+        q.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                       help="override a scenario key, e.g. --set belief.p_pedestrian=0.05")
+
+    q = sub.add_parser("run", help="run one scenario → trajectory CSV + JSON sidecar")
+    q.add_argument("scenario")
+    q.add_argument("--backend", choices=["highway"], default=None)
+    q.add_argument("--seed", type=int, default=None)
+    add_set(q)
+    q.add_argument("--out", default="out")
+    q.set_defaults(func=cmd_run)
+
+    q = sub.add_parser("plot", help="plot trajectory CSVs")
+    q.add_argument("runs", nargs="+")
+    q.add_argument("--out", default=None)
+    q.set_defaults(func=cmd_plot)
+
+    q = sub.add_parser("epistemic-map", help="the paper's Fig. 7: epistemic value over ego positions")
+    q.add_argument("scenario")
+    q.add_argument("--out", default=None)
+    q.add_argument("--step", type=float, default=0.5, help="grid spacing along x [m]")
+    add_set(q)
+    q.set_defaults(func=cmd_epistemic_map)
+
+    q = sub.add_parser("reproduce", help="the paper's Scenario 1 simulations, figures and metrics")
+    q.add_argument("--quick", action="store_true", help="3 seeds per simulation instead of 10")
+    q.add_argument("--out", default="out")
+    q.add_argument("--scenarios", default=str(Path(__file__).resolve().parent.parent / "scenarios"))
+    q.add_argument("--workers", type=int, default=None)
+    q.add_argument("--quiet", action="store_true", help="no progress bar")
+    q.set_defaults(func=cmd_reproduce)
+
+    q = sub.add_parser("validate", help="check scenario files without running them")
+    q.add_argument("scenarios", nargs="+")
+    add_set(q)
+    q.set_defaults(func=cmd_validate)
+
+    q = sub.add_parser("bench", help="decision latency at the default sizes (one thread)")
+    q.add_argument("--json", action="store_true")
+    q.add_argument("--quick", action="store_true", help="skip the slow unmerged pairwise reference")
+    q.set_defaults(func=cmd_bench)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return args.func(args)
+    except ScenarioError as err:
+        sys.stderr.write(f"aif-traffic: error: {err}\n")
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,272 @@
+"""``aif_traffic/OccludedPedestrian-v0``: a straight street, parked occluders, hidden pedestrians.
+
+A highway-env scenario in highway-env's own frame (x forward, y to the driver's *right*).  The
+ego is a point mass driven by physical accelerations ``[ax, ay]`` in m/s² (no [-1, 1] scaling);
+its forward speed never goes below 0.  Occluders are solid :class:`Obstacle` boxes; at each site
+with ``present`` a :class:`Pedestrian` waits and walks across the road once the ego comes within
+``trigger_distance``.  The env's sensor gives the partial observation by line of sight in the
+true world (:func:`aif_traffic.geometry.line_of_sight`).
+
+Observation vector (float64), all in highway-env's frame:
+``[x, y, vx, vy, ax, ay, heading of travel, speed, conflict, lane_exit]`` then per site
+``[observed, present, ped_x, ped_y]``; an unseen pedestrian's position is ``NULL`` (-1000).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from gymnasium import spaces
+import gymnasium as gym
+from highway_env import utils
+from highway_env.envs.common.abstract import AbstractEnv
+from highway_env.road.lane import LineType, StraightLane
+from highway_env.road.road import Road, RoadNetwork
+from highway_env.vehicle.kinematics import Vehicle
+from highway_env.vehicle.objects import Obstacle
+
+from aif_traffic import geometry
+
+NULL = -1000.0
+EGO_FIELDS = 10
+SITE_FIELDS = 4
+
+
+class PointMassVehicle(Vehicle):
+    """The ego as a point mass with commanded accelerations (m/s²) along x and y.
+
+    A point mass has no yaw: the body (drawn, and used for collisions) stays aligned with the
+    road while the point slides sideways, as the driver's model assumes.  ``travel_heading`` is the
+    direction of the velocity.
+    """
+
+    def __init__(self, road, position, velocity):
+        vx, vy = float(velocity[0]), float(velocity[1])
+        super().__init__(road, position, heading=0.0, speed=float(np.hypot(vx, vy)))
+        self.velocity_xy = np.array([vx, vy], dtype=float)
+        self.accel_xy = np.zeros(2)
+        self.command = np.zeros(2)
+
+    def act(self, action=None) -> None:
+        if action is not None:
+            self.command = np.asarray(action, dtype=float)
+
+    def step(self, dt: float) -> None:
+        v = self.velocity_xy
+        new = v + self.command * dt
+        new[0] = max(new[0], 0.0)
+        if self.crashed:
+            new[:] = 0.0
+        self.accel_xy = (new - v) / dt
+        self.position = self.position + 0.5 * (v + new) * dt
+        self.velocity_xy = new
+        self.speed = float(np.hypot(*new))
+        self.on_state_update()
+
+    @property
+    def velocity(self) -> np.ndarray:
+        return self.velocity_xy
+
+    @property
+    def travel_heading(self) -> float:
+        """Direction of travel [rad] (0 at a standstill)."""
+        v = self.velocity_xy
+        return float(np.arctan2(v[1], v[0])) if np.hypot(*v) > 1e-9 else 0.0
+
+
+class Pedestrian(Vehicle):
+    """A pedestrian that waits at the kerb, then walks straight across the road."""
+
+    LENGTH = 0.6  # [m]
+    WIDTH = 0.6  # [m]
+
+    def __init__(self, road, position, walk_direction: float, walk_speed: float):
+        super().__init__(road, position, heading=np.pi / 2 * walk_direction, speed=0.0)
+        self.walk_velocity = np.array([0.0, walk_direction * walk_speed])
+        self.walking = False
+        self.collidable = False
+        self.color = (230, 120, 20)
+
+    def act(self, action=None) -> None:
+        return None  # its motion is fixed: start() sets it walking
+
+    def start(self) -> None:
+        self.walking = True
+        self.speed = float(np.linalg.norm(self.walk_velocity))
+
+    def step(self, dt: float) -> None:
+        if self.walking:
+            self.position = self.position + self.walk_velocity * dt
+        self.on_state_update()
+
+
+class OccludedPedestrianEnv(AbstractEnv):
+    """Scenario 1 world for highway-env (frame: y to the right, as highway-env draws it)."""
+
+    @classmethod
+    def default_config(cls) -> dict:
+        config = super().default_config()
+        utils.update_config(config, {
+            "simulation_frequency": 15,  # [Hz]
+            "policy_frequency": 5,  # [Hz]
+            "duration": 8.0,  # [s]
+            "lane_width": 3.0,  # [m]
+            "speed_limit": 10.0,  # [m/s]
+            "road_length": 200.0,  # [m]
+            "ego": {"x": 0.0, "y": 0.0, "speed": 10.0, "length": 5.0, "width": 2.0},
+            "occluders": [[30.0, 2.75, 12.0, 2.5, 0.0]],  # [x, y, length, width, heading]
+            "sites": [[39.0, 2.0, 0.0]],  # [x, y, present]
+            "pedestrian": {"speed": 1.4, "trigger_distance": 20.0, "clear_margin": 0.5},
+            "safe_distance": 2.0,  # [m]
+            "acceleration_range": [-8.0, 8.0],  # [m/s^2], action space bounds
+            "screen_width": 800,
+            "screen_height": 200,
+            "scaling": 7.0,
+            "centering_position": [0.35, 0.5],
+        })
+        return config
+
+    # -- spaces ---------------------------------------------------------------------------------
+    def define_spaces(self) -> None:
+        lo, hi = self.config["acceleration_range"]
+        self.action_space = spaces.Box(low=lo, high=hi, shape=(2,), dtype=np.float64)
+        n = EGO_FIELDS + SITE_FIELDS * len(self.config["sites"])
+        self.observation_space = spaces.Box(low=-np.inf, high=np.inf, shape=(n,), dtype=np.float64)
+
+    # -- scene ----------------------------------------------------------------------------------
+    def _reset(self) -> None:
+        c = self.config
+        half = c["lane_width"] / 2.0
+        net = RoadNetwork()
+        length, shoulder = c["road_length"], 2.5
+        solid, striped, none = LineType.CONTINUOUS_LINE, LineType.STRIPED, LineType.NONE
+        lanes = [
+            (-half - shoulder / 2, shoulder, (solid, striped)),  # left of the ego's lane
+            (0.0, c["lane_width"], (none, none)),
+            (half + shoulder / 2, shoulder, (striped, solid)),  # kerbside lane (parked vehicles)
+        ]
+        for y, width, lines in lanes:
+            net.add_lane("a", "b", StraightLane([-20.0, y], [length, y], width=width, line_types=lines,
+                                                speed_limit=c["speed_limit"]))
+        self.road = Road(network=net, np_random=self.np_random, record_history=self.config["show_trajectories"])
+        for x, y, ln, wd, hd in c["occluders"]:
+            obstacle = Obstacle(self.road, [x, y], heading=hd)
+            obstacle.LENGTH, obstacle.WIDTH = ln, wd
+            obstacle.diagonal = float(np.hypot(ln, wd))
+            self.road.objects.append(obstacle)
+        ego = PointMassVehicle(self.road, [c["ego"]["x"], c["ego"]["y"]], [c["ego"]["speed"], 0.0])
+        ego.color = (50, 200, 0)
+        ego.LENGTH, ego.WIDTH = c["ego"].get("length", 5.0), c["ego"].get("width", 2.0)
+        ego.diagonal = float(np.hypot(ego.LENGTH, ego.WIDTH))
+        self.road.vehicles.append(ego)
+        self.vehicle = ego
+        self.pedestrians: list[Pedestrian | None] = []
+        for x, y, present in c["sites"]:
+            if present:
+                # walks away from its kerb: from the right kerb (y > 0 here) towards -y
+                ped = Pedestrian(self.road, [x, y], -1.0 if y > 0 else 1.0, c["pedestrian"]["speed"])
+                self.road.vehicles.append(ped)
+                self.pedestrians.append(ped)
+            else:
+                self.pedestrians.append(None)
+        self._boxes = geometry.boxes_array(np.array(c["occluders"], dtype=float))
+        self._sites = np.array([s[:2] for s in c["sites"]], dtype=float).reshape(-1, 2)
+
+    # -- the true world's sensor ----------------------------------------------------------------
+    def _in_path(self, k: int) -> bool:
+        """A present pedestrian that has not yet crossed the ego's lane (road-frame rule)."""
+        ped = self.pedestrians[k]
+        if ped is None:
+            return False
+        half = self.config["lane_width"] / 2.0
+        # road frame: y_road = -y_highway
+        return not bool(geometry.pedestrian_cleared(-self._sites[k, 1], -ped.position[1], half,
+                                                    self.config["pedestrian"]["clear_margin"]))
+
+    def _conflict_now(self) -> bool:
+        x = self.vehicle.position[0]
+        d = self.config["safe_distance"]
+        return any(self._in_path(k) and abs(x - ped.position[0]) < d for k, ped in enumerate(self.pedestrians) if ped)
+
+    def _lane_exit(self) -> bool:
+        return bool(abs(self.vehicle.position[1]) > self.config["lane_width"] / 2.0)
+
+    def _observe(self, conflict: bool) -> np.ndarray:
+        v = self.vehicle
+        eye = v.position
+        out = [v.position[0], v.position[1], v.velocity_xy[0], v.velocity_xy[1], v.accel_xy[0], v.accel_xy[1],
+               v.travel_heading, v.speed, float(conflict), float(self._lane_exit())]
+        site_visible = geometry.line_of_sight(eye, self._sites, self._boxes) if len(self._sites) else []
+        for k, ped in enumerate(self.pedestrians):
+            ped_visible = ped is not None and bool(geometry.line_of_sight(eye, ped.position, self._boxes))
+            observed = bool(site_visible[k]) or ped_visible
+            if ped_visible:
+                out += [1.0, 1.0, ped.position[0], ped.position[1]]
+            else:
+                out += [float(observed), 0.0, NULL, NULL]
+        return np.array(out, dtype=np.float64)
+
+    def ped_gap(self) -> float | None:
+        """True distance along x from the ego to the nearest pedestrian still in its path [m],
+        None when there is none."""
+        gaps = [abs(ped.position[0] - self.vehicle.position[0]) for k, ped in enumerate(self.pedestrians)
+                if ped is not None and self._in_path(k)]
+        return float(min(gaps)) if gaps else None
+
+    # -- gymnasium ------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        gym.Env.reset(self, seed=seed)
+        if options and "config" in options:
+            self.configure(options["config"])
+        self.update_metadata()
+        self.time = 0.0
+        self.steps = 0
+        self.done = False
+        self._reset()
+        self.define_spaces()
+        self._last_conflict = self._conflict_now()
+        obs = self._observe(self._last_conflict)
+        return obs, self._info(obs)
+
+    def step(self, action):
+        if self.road is None or self.vehicle is None:
+            raise RuntimeError("call reset() before step()")
+        a = np.clip(np.asarray(action, dtype=float).reshape(2), self.action_space.low, self.action_space.high)
+        self.vehicle.act(a)
+        frames = int(self.config["simulation_frequency"] // self.config["policy_frequency"])
+        dt = 1.0 / self.config["simulation_frequency"]
+        trigger = self.config["pedestrian"]["trigger_distance"]
+        conflict = False
+        for frame in range(frames):
+            for ped in self.pedestrians:
+                if ped is not None and not ped.walking and ped.position[0] - self.vehicle.position[0] <= trigger:
+                    ped.start()
+            self.road.act()
+            self.road.step(dt)
+            conflict |= self._conflict_now()
+            self.steps += 1
+            if frame < frames - 1:
+                self._automatic_rendering()
+        self.time += 1.0 / self.config["policy_frequency"]
+        self._last_conflict = conflict
+        obs = self._observe(conflict)
+        reward = self._reward(a)
+        terminated = self._is_terminated()
+        truncated = self._is_truncated()
+        info = self._info(obs, a)
+        if self.render_mode == "human":
+            self.render()
+        return obs, reward, terminated, truncated, info
+
+    def _reward(self, action) -> float:
+        """Progress at the speed limit is worth 1 per step; a conflict costs 10."""
+        return float(self.vehicle.velocity_xy[0] / self.config["speed_limit"] - 10.0 * self._last_conflict)
+
+    def _is_terminated(self) -> bool:
+        return bool(self.vehicle.crashed)
+
+    def _is_truncated(self) -> bool:
+        return bool(self.time >= self.config["duration"] - 1e-9)
+
+    def _info(self, obs, action=None) -> dict:
+        return {"speed": float(self.vehicle.speed), "crashed": bool(self.vehicle.crashed),
+                "conflict": bool(self._last_conflict), "ped_gap": self.ped_gap()}

@@ -1,0 +1,73 @@
+"""Trajectory CSV and JSON sidecar, written atomically (temporary name, then rename)."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Iterable
+
+
+def atomic_write_text(path: str | Path, text: str) -> Path:
+    """Write ``text`` to ``path`` so that readers see the old file or the whole new one, never a part."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", newline="") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def format_cell(value: Any) -> str:
+    """One CSV cell: integers and flags as integers, floats with 6 decimals, NaN/None empty."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, int):
+        return str(value)
+    v = float(value)
+    if math.isnan(v):
+        return ""
+    text = f"{v:.6f}"
+    return "0.000000" if text == "-0.000000" else text
+
+
+def csv_text(columns: list[str], rows: Iterable[dict[str, Any]]) -> str:
+    lines = [",".join(columns)]
+    for row in rows:
+        lines.append(",".join(format_cell(row.get(c)) for c in columns))
+    return "\n".join(lines) + "\n"
+
+
+def read_csv(path: str | Path) -> tuple[list[str], list[dict[str, float]]]:
+    """Read a trajectory CSV back: (columns, rows of floats; empty cells are NaN)."""
+    text = Path(path).read_text().splitlines()
+    columns = text[0].split(",")
+    rows = []
+    for line in text[1:]:
+        cells = line.split(",")
+        rows.append({c: (float(v) if v != "" else float("nan")) for c, v in zip(columns, cells)})
+    return columns, rows
+
+
+def write_json(path: str | Path, data: dict) -> Path:
+    return atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True, default=_json_default) + "\n")
+
+
+def _json_default(o: Any):
+    if hasattr(o, "tolist"):
+        return o.tolist()
+    if isinstance(o, tuple):
+        return list(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")

@@ -1,0 +1,49 @@
+"""Per-run summary metrics from a trajectory (DESIGN.md), for the sidecar and runs.csv."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from aif_traffic.scenario import Scenario
+
+
+def _first_time(t: np.ndarray, mask: np.ndarray) -> float:
+    idx = np.flatnonzero(mask)
+    return float(t[idx[0]]) if idx.size else math.nan
+
+
+def occlusion_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
+    """resolve_time (first t with every site observed), min_speed, max_left (max y), max_right
+    (max -y), pass_time (ego beyond the last occluder's far end), conflict, lane_exit, collision
+    (with a solid object), and
+    min_ped_gap (smallest true x-distance to a pedestrian still in the ego's path)."""
+    col = lambda name: np.array([r[name] for r in rows], dtype=float)  # noqa: E731
+    t = col("t")
+    out = {
+        "resolve_time": _first_time(t, col("ped_observed") > 0.5),
+        "min_speed": float(np.min(col("speed"))),
+        "max_left": float(np.max(col("y"))),
+        "max_right": float(np.max(-col("y"))),
+        "conflict": bool(np.any(col("conflict") > 0.5)),
+        "lane_exit": bool(np.any(col("lane_exit") > 0.5)),
+        "collision": bool(np.any(col("collision") > 0.5)),
+    }
+    far = [o.x + 0.5 * (abs(o.length * math.cos(o.heading)) + abs(o.width * math.sin(o.heading)))
+           for o in scenario.world.occluders]
+    out["pass_time"] = _first_time(t, col("x") > max(far)) if far else math.nan
+    sites = scenario.world.pedestrian_sites
+    if len(sites) > 1:
+        for k in range(len(sites)):
+            out[f"resolve_time_{k}"] = _first_time(t, col(f"ped_observed_{k}") > 0.5)
+    gaps = col("ped_gap")
+    out["min_ped_gap"] = float(np.nanmin(gaps)) if np.any(np.isfinite(gaps)) else math.nan
+    return out
+
+
+METRICS = {"occlusion": occlusion_metrics}
+
+
+def summary_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
+    return METRICS[scenario.model](rows, scenario)

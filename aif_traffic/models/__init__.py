@@ -1,0 +1,32 @@
+"""The driver's generative models, one per scenario model name."""
+
+from __future__ import annotations
+
+from aif_traffic.agent import ActiveInferenceAgent, AgentConfig, CEMConfig, EpistemicConfig
+from aif_traffic.models.occlusion import OcclusionModel
+from aif_traffic.scenario import DT, Scenario
+
+MODELS = {"occlusion": OcclusionModel}
+
+
+def make_model(scenario: Scenario):
+    """The generative model a scenario names (``model = "occlusion"``)."""
+    return MODELS[scenario.model](scenario)
+
+
+def agent_config(scenario: Scenario) -> AgentConfig:
+    pl = scenario.planner
+    return AgentConfig(
+        belief_particles=scenario.belief.particles,
+        planning_particles=pl.particles,
+        cem=CEMConfig(horizon=int(round(pl.horizon / DT)), plans=pl.plans, elites=pl.elites, iterations=pl.iterations),
+        epistemic=EpistemicConfig(estimator=pl.epistemic, weight=pl.epistemic_weight, bandwidth_floor=pl.kde_bandwidth_floor),
+    )
+
+
+def make_agent(scenario: Scenario, seed: int | None = None) -> ActiveInferenceAgent:
+    """An active-inference driver for ``scenario`` (seeded by ``seed``, default the scenario's)."""
+    return ActiveInferenceAgent(make_model(scenario), agent_config(scenario), seed=scenario.seed if seed is None else seed)
+
+
+__all__ = ["MODELS", "OcclusionModel", "agent_config", "make_agent", "make_model"]

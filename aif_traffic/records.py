@@ -1,0 +1,51 @@
+"""The records that cross between a world and a driver, in the road frame and SI units.
+
+x along the lane (forward), y lateral (positive to the left), heading counter-clockwise [rad].
+A world's sensor fills an :class:`Observation`; a driver answers with an :class:`Action`.  Values
+the driver cannot see at a step are NaN (pedestrian positions behind an occluder, the lane position
+while the gaze is off road).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Action:
+    """One 5 Hz control decision."""
+
+    acceleration: float = 0.0  # longitudinal [m/s^2]
+    lateral_acceleration: float = 0.0  # [m/s^2], point-mass models
+    steering_rate: float = 0.0  # [rad/s], bicycle models
+    gaze: int = 1  # 1 on road, 0 off road
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What the driver perceives at one step.
+
+    ``ped_observed[k]``: site k (or the pedestrian that came from it) is in line of sight.
+    ``ped_present[k]``: a pedestrian was seen there (meaningful only where observed).
+    ``ped_position[k]``: its position [m], NaN where not seen.
+    """
+
+    t: float  # [s]
+    x: float  # [m]
+    y: float  # [m]
+    heading: float  # [rad]
+    speed: float  # [m/s]
+    vx: float  # [m/s]
+    vy: float  # [m/s]
+    ax: float  # [m/s^2]
+    ay: float  # [m/s^2]
+    steering: float = float("nan")  # [rad]
+    steering_rate: float = float("nan")  # [rad/s]
+    gaze: int = 1
+    ped_observed: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    ped_present: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    ped_position: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    conflict: bool = False
+    lane_exit: bool = False

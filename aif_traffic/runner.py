@@ -1,0 +1,139 @@
+"""Run one episode: a world and a driver stepped together at 5 Hz → a :class:`Trajectory`."""
+
+from __future__ import annotations
+
+import importlib.metadata
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from aif_traffic import io
+from aif_traffic.agent import ActiveInferenceAgent
+from aif_traffic.metrics import summary_metrics
+from aif_traffic.records import Observation
+from aif_traffic.scenario import Scenario
+
+BASE_COLUMNS = [
+    "step", "t", "x", "y", "heading", "speed", "vx", "vy", "ax", "ay", "steering", "steering_rate", "gaze",
+    "ped_observed", "p_pedestrian", "y_std", "conflict", "lane_exit", "pragmatic", "epistemic", "efe",
+]
+
+
+def columns_for(scenario: Scenario) -> list[str]:
+    """The CSV header of a scenario: the fixed columns, per-site ones when there are several
+    sites, ``ped_gap`` (the true x-distance to a pedestrian still in the ego's path) and
+    ``collision`` (the ego has hit a solid object in the true world)."""
+    cols = list(BASE_COLUMNS)
+    n = len(scenario.world.pedestrian_sites)
+    if n > 1:
+        cols += [f"ped_observed_{k}" for k in range(n)] + [f"p_pedestrian_{k}" for k in range(n)]
+    return cols + ["ped_gap", "collision"]
+
+
+@dataclass
+class Trajectory:
+    """Rows of one run (one per 0.2 s step) with its scenario, seed, backend and summary."""
+
+    scenario: Scenario
+    seed: int
+    backend: str
+    columns: list[str]
+    rows: list[dict[str, Any]] = field(default_factory=list)
+    metrics: dict[str, float] = field(default_factory=dict)
+    timing: dict[str, float] = field(default_factory=dict)
+    simulator: str = ""
+
+    def column(self, name: str) -> np.ndarray:
+        return np.array([np.nan if r.get(name) is None else float(r[name]) for r in self.rows])
+
+    def csv_text(self) -> str:
+        return io.csv_text(self.columns, self.rows)
+
+    def sidecar(self) -> dict:
+        return {
+            "scenario": self.scenario.to_dict(),
+            "scenario_file": self.scenario.source,
+            "seed": self.seed,
+            "backend": self.backend,
+            "simulator": self.simulator,
+            "package_version": importlib.metadata.version("aif_traffic"),
+            "metrics": self.metrics,
+            "timing": self.timing,
+        }
+
+    def to_csv(self, path: str | Path) -> Path:
+        """Write the CSV and its JSON sidecar (same stem), each atomically; returns the CSV path."""
+        path = Path(path)
+        io.atomic_write_text(path, self.csv_text())
+        io.write_json(path.with_suffix(".json"), self.sidecar())
+        return path
+
+    def to_pandas(self):
+        import pandas as pd  # optional
+
+        return pd.DataFrame(self.rows, columns=self.columns)
+
+
+def _row(step: int, obs: Observation, diag, truth: dict, n_sites: int) -> dict[str, Any]:
+    row: dict[str, Any] = {
+        "step": step, "t": obs.t, "x": obs.x, "y": obs.y, "heading": obs.heading, "speed": obs.speed,
+        "vx": obs.vx, "vy": obs.vy, "ax": obs.ax, "ay": obs.ay, "steering": obs.steering,
+        "steering_rate": obs.steering_rate, "gaze": obs.gaze,
+        "ped_observed": bool(np.all(obs.ped_observed)) if n_sites else None,
+        "p_pedestrian": diag.belief.get("p_pedestrian"), "y_std": diag.belief.get("y_std"),
+        "conflict": obs.conflict, "lane_exit": obs.lane_exit,
+        "pragmatic": diag.pragmatic, "epistemic": diag.epistemic, "efe": diag.efe,
+        "ped_gap": truth.get("ped_gap"), "collision": truth.get("collision"),
+    }
+    if n_sites > 1:
+        for k in range(n_sites):
+            row[f"ped_observed_{k}"] = bool(obs.ped_observed[k])
+            row[f"p_pedestrian_{k}"] = diag.belief.get(f"p_pedestrian_{k}")
+    return row
+
+
+def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: int | None = None) -> Trajectory:
+    """Step ``world`` and ``agent`` for the scenario's duration; one row per 0.2 s step.
+
+    Row k holds the world at t = 0.2 k, the belief after taking in that observation and the policy
+    selected from it (whose first action moves the world to row k + 1).
+    """
+    seed = scenario.seed if seed is None else seed
+    n_sites = len(scenario.world.pedestrian_sites)
+    traj = Trajectory(scenario, seed, world.backend, columns_for(scenario), simulator=world.version())
+    obs = world.reset(seed)
+    agent.reset(obs)
+    decide = []
+    for step in range(scenario.steps + 1):
+        start = time.perf_counter()
+        action, diag = agent.act(obs)
+        decide.append(time.perf_counter() - start)
+        traj.rows.append(_row(step, obs, diag, world.ground_truth(), n_sites))
+        if step < scenario.steps:
+            obs = world.step(action)
+    traj.metrics = summary_metrics(traj.rows, scenario)
+    ms = np.array(decide) * 1e3
+    traj.timing = {"decision_median_ms": float(np.median(ms)), "decision_p90_ms": float(np.percentile(ms, 90)),
+                   "decisions": len(ms)}
+    return traj
+
+
+def run_scenario(scenario: Scenario, seed: int | None = None, backend: str | None = None) -> Trajectory:
+    """Make the world and the agent of a scenario and run one episode."""
+    from aif_traffic.adapters import make_world
+    from aif_traffic.models import make_agent
+
+    seed = scenario.seed if seed is None else seed
+    world = make_world(scenario, backend)
+    try:
+        return run_episode(world, make_agent(scenario, seed), scenario, seed)
+    finally:
+        world.close()
+
+
+def output_path(out_dir: str | Path, scenario: Scenario, backend: str, seed: int) -> Path:
+    """``DIR/<scenario>/<backend>/seed<k>.csv``."""
+    return Path(out_dir) / scenario.name / backend / f"seed{seed}.csv"

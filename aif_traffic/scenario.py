@@ -1,0 +1,373 @@
+"""Scenario files (TOML, read with ``tomllib``) validated into typed dataclasses.
+
+Every error names the file, the key (``world.occluders[1].width``) and what was expected, and is
+raised as :class:`ScenarioError`; the CLI prints it on one line and exits with status 2.
+``--set KEY=VALUE`` overrides are applied to the raw table before validation, so they pass the
+same checks.  Files are data only: TOML, no code.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+import re
+import tomllib
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+
+from aif_traffic import geometry
+
+DT = 0.2  # the driver's and the worlds' step [s] (5 Hz)
+EGO_LENGTH = 5.0  # footprint used to check the start against occluders [m]
+EGO_WIDTH = 2.0  # [m]
+
+
+class ScenarioError(ValueError):
+    """A scenario file or override that cannot be used."""
+
+    def __init__(self, source: str, key: str, expected: str, got: Any = dataclasses.MISSING):
+        self.source, self.key, self.expected = source, key, expected
+        got_text = "" if got is dataclasses.MISSING else f", got {got!r}"
+        where = f"{key}: " if key else ""
+        super().__init__(f"{source}: {where}expected {expected}{got_text}")
+
+
+def spec(default: Any = dataclasses.MISSING, *, lo: float | None = None, hi: float | None = None,
+         lo_open: bool = False, hi_open: bool = False, unit: str = "", doc: str = "", factory=None):
+    """A dataclass field with its range, unit and documentation (used by the validator)."""
+    meta = {"lo": lo, "hi": hi, "lo_open": lo_open, "hi_open": hi_open, "unit": unit, "doc": doc}
+    if factory is not None:
+        return field(default_factory=factory, metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class Occluder:
+    """A box in the road frame that blocks the line of sight (a parked bus, a truck)."""
+
+    x: float = spec(doc="centre along the road", unit="m")
+    y: float = spec(doc="centre across the road, + left", unit="m")
+    length: float = spec(lo=0.0, lo_open=True, unit="m", doc="extent along its heading")
+    width: float = spec(lo=0.0, lo_open=True, unit="m", doc="extent across its heading")
+    heading: float = spec(0.0, lo=-math.pi, hi=math.pi, unit="rad", doc="counter-clockwise from the road axis")
+
+    def box(self) -> geometry.Box:
+        return geometry.Box(self.x, self.y, self.length, self.width, self.heading)
+
+
+@dataclass(frozen=True)
+class PedestrianSite:
+    """A place a hidden pedestrian may step out from."""
+
+    x: float = spec(unit="m")
+    y: float = spec(unit="m", doc="kerb side: < 0 right of the lane, > 0 left")
+    present: bool = spec(False, doc="ground truth of this run: a pedestrian is really there")
+
+
+@dataclass(frozen=True)
+class PedestrianMotion:
+    """How a real pedestrian behaves in the world (not in the driver's model)."""
+
+    speed: float = spec(1.4, lo=0.0, lo_open=True, unit="m/s", doc="walking speed across the road")
+    trigger_distance: float = spec(20.0, lo=0.0, unit="m", doc="starts walking when the ego is this close (along x)")
+    clear_margin: float = spec(0.5, lo=0.0, unit="m", doc="has cleared the lane this far beyond its far edge")
+
+
+@dataclass(frozen=True)
+class World:
+    backend: Literal["highway", "sumo"] = spec("highway")
+    lane_width: float = spec(3.0, lo=0.0, lo_open=True, unit="m")
+    speed_limit: float = spec(10.0, lo=0.0, lo_open=True, unit="m/s")
+    sumo_config: str = spec("", doc="SUMO configuration for the sumo backend")
+    occluders: list[Occluder] = spec(factory=list)
+    pedestrian_sites: list[PedestrianSite] = spec(factory=list)
+    pedestrian: PedestrianMotion = spec(factory=PedestrianMotion)
+
+
+@dataclass(frozen=True)
+class Ego:
+    x: float = spec(0.0, unit="m")
+    y: float = spec(0.0, unit="m")
+    speed: float = spec(10.0, lo=0.0, unit="m/s")
+    lateral: bool = spec(True, doc="false: straight only (sims 1a, 1b)")
+
+
+@dataclass(frozen=True)
+class Belief:
+    particles: int = spec(1000, lo=1, hi=1_000_000, doc="N, belief particles")
+    p_pedestrian: float = spec(0.2, lo=0.0, hi=1.0, doc="prior probability of a hidden pedestrian per site")
+
+
+@dataclass(frozen=True)
+class GaussianPreference:
+    mean: float = spec()
+    std: float = spec(lo=0.0, lo_open=True)
+
+
+@dataclass(frozen=True)
+class Preferences:
+    speed: GaussianPreference = spec(factory=lambda: GaussianPreference(10.0, 1.0))
+    acceleration: GaussianPreference = spec(factory=lambda: GaussianPreference(0.0, 0.5))
+    lane_keeping: Literal["triangular"] = spec("triangular")
+    safe_distance: float = spec(2.0, lo=0.0, lo_open=True, unit="m")
+    conflict: float = spec(-10000.0, hi=0.0, hi_open=True, doc="log-penalty of a conflict event")
+    lane_exit: float = spec(-1000.0, hi=0.0, hi_open=True, doc="log-penalty per step outside the lane")
+
+
+@dataclass(frozen=True)
+class Planner:
+    horizon: float = spec(4.0, lo=DT, hi=20.0, unit="s")
+    plans: int = spec(128, lo=4, hi=100_000, doc="M")
+    particles: int = spec(128, lo=1, hi=100_000, doc="planning particles")
+    elites: float = spec(0.1, lo=0.0, hi=1.0, lo_open=True, doc="fraction of plans refitted")
+    iterations: int = spec(5, lo=1, hi=100, doc="K")
+    init_std: float = spec(2.0, lo=0.0, lo_open=True, unit="m/s^2", doc="initial CEM std of the longitudinal acceleration")
+    lateral_init_std: float = spec(0.5, lo=0.0, lo_open=True, unit="m/s^2", doc="initial CEM std of the lateral acceleration")
+    acceleration_bounds: tuple[float, float] = spec((-6.0, 3.0), unit="m/s^2")
+    lateral_acceleration_bounds: tuple[float, float] = spec((-2.0, 2.0), unit="m/s^2")
+    epistemic: Literal["kde", "exact"] = spec("kde", doc="predictive-entropy estimator")
+    epistemic_weight: float = spec(1.0, lo=0.0, doc="precision on the epistemic term")
+    kde_null: float = spec(-1000.0, doc="placeholder coordinate of a null (unseen) observation")
+    kde_bandwidth_floor: float = spec(0.0, lo=0.0, doc="0: drop constant dimensions")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str = spec()
+    model: Literal["occlusion"] = spec()
+    duration: float = spec(lo=DT, hi=3600.0, unit="s")
+    description: str = spec("")
+    seed: int = spec(0, lo=0, hi=2**32 - 1)
+    world: World = spec(factory=World)
+    ego: Ego = spec(factory=Ego)
+    belief: Belief = spec(factory=Belief)
+    preferences: Preferences = spec(factory=Preferences)
+    planner: Planner = spec(factory=Planner)
+    source: str = field(default="<memory>", compare=False, metadata={"internal": True})
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.duration / DT))
+
+    def to_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d.pop("source")
+        return d
+
+
+# -- validation ------------------------------------------------------------------------------
+def _describe(tp) -> str:
+    origin = typing.get_origin(tp)
+    if origin is Literal:
+        return "one of " + ", ".join(repr(a) for a in typing.get_args(tp))
+    if origin is list:
+        return "an array of tables"
+    if origin is tuple:
+        return f"an array of {len(typing.get_args(tp))} numbers"
+    if dataclasses.is_dataclass(tp):
+        return "a table"
+    return {float: "a number", int: "an integer", bool: "true or false", str: "a string"}.get(tp, str(tp))
+
+
+def _range_text(meta: dict) -> str:
+    lo, hi = meta.get("lo"), meta.get("hi")
+    unit = f" {meta['unit']}" if meta.get("unit") else ""
+    if lo is not None and hi is not None:
+        return f" in {'(' if meta['lo_open'] else '['}{lo}, {hi}{')' if meta['hi_open'] else ']'}{unit}"
+    if lo is not None:
+        return f" {'>' if meta['lo_open'] else '>='} {lo}{unit}"
+    if hi is not None:
+        return f" {'<' if meta['hi_open'] else '<='} {hi}{unit}"
+    return unit and f" ({unit.strip()})"
+
+
+def _check_range(value: float, meta: dict, source: str, key: str, what: str) -> None:
+    lo, hi = meta.get("lo"), meta.get("hi")
+    bad = (lo is not None and (value < lo or (meta["lo_open"] and value == lo))) or (
+        hi is not None and (value > hi or (meta["hi_open"] and value == hi))
+    )
+    if bad or (isinstance(value, float) and not math.isfinite(value)):
+        raise ScenarioError(source, key, what + _range_text(meta), value)
+
+
+def _convert(tp, value, meta: dict, source: str, key: str):
+    origin = typing.get_origin(tp)
+    expected = _describe(tp)
+    if origin is Literal:
+        if value not in typing.get_args(tp):
+            raise ScenarioError(source, key, expected, value)
+        return value
+    if dataclasses.is_dataclass(tp):
+        if not isinstance(value, dict):
+            raise ScenarioError(source, key, expected, value)
+        return _build(tp, value, source, key + ".")
+    if origin is list:
+        (item,) = typing.get_args(tp)
+        if not isinstance(value, list):
+            raise ScenarioError(source, key, expected, value)
+        return [_convert(item, v, {}, source, f"{key}[{i}]") for i, v in enumerate(value)]
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if not isinstance(value, (list, tuple)) or len(value) != len(args):
+            raise ScenarioError(source, key, expected, value)
+        out = tuple(_convert(a, v, {}, source, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+        if any(b < a for a, b in zip(out, out[1:])):
+            raise ScenarioError(source, key, expected + " in ascending order", list(value))
+        return out
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ScenarioError(source, key, expected, value)
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(source, key, expected + _range_text(meta), value)
+        _check_range(value, meta, source, key, expected)
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ScenarioError(source, key, expected + _range_text(meta), value)
+        value = float(value)
+        _check_range(value, meta, source, key, expected)
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise ScenarioError(source, key, expected, value)
+        return value
+    raise TypeError(f"unsupported field type {tp!r}")
+
+
+def _build(cls, data: dict, source: str, prefix: str = ""):
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
+    for key in data:
+        if key not in fields:
+            raise ScenarioError(source, prefix + key, "a known key (" + ", ".join(fields) + ")", "unknown key")
+    kwargs = {}
+    for name, f in fields.items():
+        key = prefix + name
+        if name in data:
+            kwargs[name] = _convert(hints[name], data[name], dict(f.metadata), source, key)
+        elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+            raise ScenarioError(source, key, _describe(hints[name]) + " (required key missing)")
+    return cls(**kwargs)
+
+
+def _multiple_of_dt(value: float) -> bool:
+    return abs(value / DT - round(value / DT)) < 1e-9
+
+
+def _check_geometry(s: Scenario) -> None:
+    src, w = s.source, s.world
+    if not _multiple_of_dt(s.duration):
+        raise ScenarioError(src, "duration", f"a multiple of {DT} s", s.duration)
+    if not _multiple_of_dt(s.planner.horizon):
+        raise ScenarioError(src, "planner.horizon", f"a multiple of {DT} s", s.planner.horizon)
+    for key, (lo, hi) in (("planner.acceleration_bounds", s.planner.acceleration_bounds),
+                          ("planner.lateral_acceleration_bounds", s.planner.lateral_acceleration_bounds)):
+        if not lo <= 0.0 <= hi:
+            raise ScenarioError(src, key, "[low, high] with low <= 0 <= high", [lo, hi])
+    half = w.lane_width / 2.0
+    if abs(s.ego.y) >= half:
+        raise ScenarioError(src, "ego.y", f"a start inside the lane, |y| < {half} m", s.ego.y)
+    if s.model == "occlusion" and not w.pedestrian_sites:
+        raise ScenarioError(src, "world.pedestrian_sites", "at least one site for the occlusion model")
+    if not w.occluders:
+        return
+    boxes = geometry.boxes_array([o.box() for o in w.occluders])
+    hits = geometry.footprints_overlap_boxes(s.ego.x, s.ego.y, EGO_LENGTH, EGO_WIDTH, boxes)
+    for i in np.flatnonzero(hits):
+        raise ScenarioError(src, f"world.occluders[{i}]", f"an occluder clear of the ego's start footprint "
+                            f"({EGO_LENGTH} x {EGO_WIDTH} m at x={s.ego.x}, y={s.ego.y})", "overlap")
+    sites = np.array([[p.x, p.y] for p in w.pedestrian_sites]).reshape(-1, 2)
+    inside = geometry.points_in_boxes(sites, boxes)
+    for k, i in zip(*np.nonzero(inside)):
+        raise ScenarioError(src, f"world.pedestrian_sites[{k}]", f"a site outside every occluder "
+                            f"(it is inside world.occluders[{i}])", [sites[k, 0], sites[k, 1]])
+
+
+# -- overrides ------------------------------------------------------------------------------
+_PART = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)$")
+
+
+def parse_value(text: str) -> Any:
+    """A --set value as TOML (numbers, booleans, strings, arrays, inline tables); bare words are strings."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
+
+
+def apply_override(raw: dict, assignment: str, source: str = "--set") -> None:
+    """Apply ``KEY=VALUE`` (``world.occluders[0].x=35``) to a raw scenario table, in place."""
+    if "=" not in assignment:
+        raise ScenarioError(source, assignment, "KEY=VALUE")
+    key, text = assignment.split("=", 1)
+    key = key.strip()
+    node: Any = raw
+    parts = key.split(".")
+    for n, part in enumerate(parts):
+        m = _PART.match(part)
+        if not m:
+            raise ScenarioError(source, key, "a dotted key such as world.occluders[0].x")
+        name, idx = m.group(1), [int(i) for i in re.findall(r"\d+", m.group(2))]
+        last = n == len(parts) - 1
+        if last and not idx:
+            if not isinstance(node, dict):
+                raise ScenarioError(source, key, "a key inside a table")
+            node[name] = parse_value(text.strip())
+            return
+        if not isinstance(node, dict):
+            raise ScenarioError(source, key, "a key inside a table")
+        node = node.setdefault(name, {} if not idx else [])
+        for j, i in enumerate(idx):
+            if not isinstance(node, list) or i >= len(node):
+                raise ScenarioError(source, key, f"an index into an existing array (index {i})")
+            if last and j == len(idx) - 1:
+                node[i] = parse_value(text.strip())
+                return
+            node = node[i]
+
+
+def scenario_from_dict(raw: dict, source: str = "<memory>", overrides: typing.Iterable[str] = ()) -> Scenario:
+    """Validate a raw table (as read from TOML) into a :class:`Scenario`."""
+    raw = copy.deepcopy(raw)
+    for assignment in overrides:
+        apply_override(raw, assignment)
+    s = _build(Scenario, raw, source)
+    s = dataclasses.replace(s, source=source)
+    _check_geometry(s)
+    return s
+
+
+def load_scenario(path: str | Path, overrides: typing.Iterable[str] = (), **kwargs: Any) -> Scenario:
+    """Read and validate a scenario file.
+
+    overrides: ``KEY=VALUE`` strings (as ``--set``); kwargs: the same as keyword arguments, with
+    ``__`` for dots (``planner__plans=64``).
+    """
+    path = Path(path)
+    src = str(path)
+    try:
+        raw = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ScenarioError(src, "", "an existing scenario file") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(src, "", f"valid TOML ({err})") from None
+    extra = [f"{k.replace('__', '.')}={_toml_literal(v)}" for k, v in kwargs.items()]
+    return scenario_from_dict(raw, src, list(overrides) + extra)
+
+
+def _toml_literal(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_literal(x) for x in v) + "]"
+    return repr(v)
+

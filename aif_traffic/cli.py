@@ -66,7 +66,7 @@ def cmd_epistemic_map(args) -> int:
     amap = epistemic_affordance(scenario, np.arange(scenario.ego.x, far + 0.01, args.step), np.linspace(-half, half, 25))
     out = args.out or f"{scenario.name}_epistemic_map.png"
     print(plots.plot_affordance(amap, scenario, out))
-    print(f"  epistemic value per observation: min {amap.value.min():.2f}, max {amap.value.max():.2f} nats "
+    print(f"  epistemic value per observation: min {amap.value.min() + 0.0:.2f}, max {amap.value.max() + 0.0:.2f} nats "
           f"({amap.estimator}); gap {amap.value.max() - amap.value.min():.2f}")
     return 0
 

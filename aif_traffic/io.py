@@ -9,6 +9,8 @@ import tempfile
 from pathlib import Path
 from typing import Any, Iterable
 
+import numpy as np
+
 
 def atomic_write_text(path: str | Path, text: str) -> Path:
     """Write ``text`` to ``path`` so that readers see the old file or the whole new one, never a part."""
@@ -29,13 +31,16 @@ def atomic_write_text(path: str | Path, text: str) -> Path:
 
 
 def format_cell(value: Any) -> str:
-    """One CSV cell: integers and flags as integers, floats with 6 decimals, NaN/None empty."""
+    """One CSV cell: integers and flags as integers, floats with 6 decimals, NaN/None empty,
+    strings as they are."""
     if value is None:
         return ""
     if isinstance(value, bool):
         return "1" if value else "0"
-    if isinstance(value, int):
+    if isinstance(value, (int, np.integer)):
         return str(value)
+    if isinstance(value, str):
+        return value
     v = float(value)
     if math.isnan(v):
         return ""

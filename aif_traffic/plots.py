@@ -48,8 +48,8 @@ def plot_occlusion_run(rows: Sequence[dict], out: str | Path, title: str = "", l
             ax.plot(_col(reference, "t"), _col(reference, name), "--", color="grey", label=reference_label or None)
         if name == "p_pedestrian":
             p = _col(rows, name)
-            ax.plot(t, p, color="tab:blue", label="pedestrian present")
-            ax.plot(t, 1.0 - p, color="tab:green", label="pedestrian absent")
+            ax.step(t, p, where="post", color="tab:blue", label="pedestrian present")
+            ax.step(t, 1.0 - p, where="post", color="tab:green", label="pedestrian absent")
             ax.set_ylim(-0.05, 1.05)
             ax.legend(loc="center right", fontsize=8)
         elif name == "ped_observed":

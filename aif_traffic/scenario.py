@@ -30,9 +30,9 @@ EGO_WIDTH = 2.0  # [m]
 class ScenarioError(ValueError):
     """A scenario file or override that cannot be used."""
 
-    def __init__(self, source: str, key: str, expected: str, got: Any = dataclasses.MISSING):
+    def __init__(self, source: str, key: str, expected: str, got: Any = dataclasses.MISSING, found: str = ""):
         self.source, self.key, self.expected = source, key, expected
-        got_text = "" if got is dataclasses.MISSING else f", got {got!r}"
+        got_text = f", found {found}" if found else ("" if got is dataclasses.MISSING else f", got {got!r}")
         where = f"{key}: " if key else ""
         super().__init__(f"{source}: {where}expected {expected}{got_text}")
 
@@ -246,7 +246,8 @@ def _build(cls, data: dict, source: str, prefix: str = ""):
     fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
     for key in data:
         if key not in fields:
-            raise ScenarioError(source, prefix + key, "a known key (" + ", ".join(fields) + ")", "unknown key")
+            raise ScenarioError(source, prefix + key, "one of the known keys (" + ", ".join(fields) + ")",
+                                found="an unknown key")
     kwargs = {}
     for name, f in fields.items():
         key = prefix + name
@@ -282,7 +283,7 @@ def _check_geometry(s: Scenario) -> None:
     hits = geometry.footprints_overlap_boxes(s.ego.x, s.ego.y, EGO_LENGTH, EGO_WIDTH, boxes)
     for i in np.flatnonzero(hits):
         raise ScenarioError(src, f"world.occluders[{i}]", f"an occluder clear of the ego's start footprint "
-                            f"({EGO_LENGTH} x {EGO_WIDTH} m at x={s.ego.x}, y={s.ego.y})", "overlap")
+                            f"({EGO_LENGTH} x {EGO_WIDTH} m at x={s.ego.x}, y={s.ego.y})", found="an overlap")
     sites = np.array([[p.x, p.y] for p in w.pedestrian_sites]).reshape(-1, 2)
     inside = geometry.points_in_boxes(sites, boxes)
     for k, i in zip(*np.nonzero(inside)):

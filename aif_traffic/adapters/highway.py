@@ -41,14 +41,19 @@ def occlusion_env_config(scenario: Scenario) -> dict:
     }
 
 
+def _mirror(value: float) -> float:
+    """-value without producing a negative zero (so a straight drive prints y = 0, not -0)."""
+    return 0.0 - float(value)
+
+
 def observation_from_vector(vec: np.ndarray, n_sites: int, t: float) -> Observation:
     """An OccludedPedestrian-v0 observation vector as a road-frame record."""
     x, y, vx, vy, ax, ay, heading, speed, conflict, lane_exit = vec[:EGO_FIELDS]
     sites = vec[EGO_FIELDS:].reshape(n_sites, SITE_FIELDS)
     position = np.where(sites[:, 2:4] == NULL, np.nan, sites[:, 2:4] * [1.0, -1.0])
     return Observation(
-        t=t, x=float(x), y=float(-y), heading=float(-heading), speed=float(speed), vx=float(vx), vy=float(-vy),
-        ax=float(ax), ay=float(-ay), ped_observed=sites[:, 0] > 0.5, ped_present=sites[:, 1] > 0.5,
+        t=t, x=float(x), y=_mirror(y), heading=_mirror(heading), speed=float(speed), vx=float(vx), vy=_mirror(vy),
+        ax=float(ax), ay=_mirror(ay), ped_observed=sites[:, 0] > 0.5, ped_present=sites[:, 1] > 0.5,
         ped_position=position, conflict=bool(conflict > 0.5), lane_exit=bool(lane_exit > 0.5),
     )
 

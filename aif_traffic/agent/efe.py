@@ -43,9 +43,49 @@ def pragmatic_value(log_preference: np.ndarray, weights: np.ndarray) -> np.ndarr
     return np.einsum("mph,p->mh", lp, weights)
 
 
-def _groups(observations: np.ndarray) -> np.ndarray:
-    """(plans, particles, horizon, d) -> (plans, horizon, particles, d)."""
-    return np.moveaxis(observations, 1, 2)
+_FEW_PARTICLES = 8  # up to this many particles, pairwise comparison beats sorting
+
+
+def weighted_observations(observations: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(plans, particles, horizon, d) -> values (plans, horizon, n, d), weights (plans, horizon, n).
+
+    For a few particles the particles themselves; otherwise their distinct values
+    (:func:`distinct_observations`).  Either way the entropy estimates below are the same.
+    """
+    if observations.shape[1] <= _FEW_PARTICLES:
+        values = np.moveaxis(observations, 1, 2)
+        return values, np.broadcast_to(weights, values.shape[:3])
+    return distinct_observations(observations, weights)
+
+
+def distinct_observations(observations: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Group identical predicted observation vectors within each (plan, step).
+
+    observations: (plans, particles, horizon, d); weights: (particles,).
+    Returns values (plans, horizon, U, d) and their summed weights (plans, horizon, U), U the
+    largest number of distinct vectors in any group; groups with fewer are padded with weight 0.
+    Both estimators work on distinct values: for the KDE this is exactly the pairwise estimate over
+    all particles, at the cost of the distinct ones (a 20/80 context gives U = 2, not 128).
+    """
+    m, p, h, d = observations.shape
+    o = np.moveaxis(observations, 1, 2).reshape(m * h, p, d)
+    g = m * h
+    flat = o.reshape(g * p, d)
+    group = np.repeat(np.arange(g), p)
+    order = np.lexsort(tuple(flat[:, k] for k in reversed(range(d))) + (group,))
+    rows, rows_g, rows_w = flat[order], group[order], np.tile(weights, g)[order]
+    new = np.ones(g * p, dtype=bool)
+    new[1:] = (rows_g[1:] != rows_g[:-1]) | np.any(rows[1:] != rows[:-1], axis=1)
+    run = np.cumsum(new) - 1
+    run_w = np.bincount(run, weights=rows_w)
+    run_g, run_val = rows_g[new], rows[new]
+    pos = np.arange(run_g.size) - np.searchsorted(run_g, np.arange(g))[run_g]
+    u = int(pos.max()) + 1
+    values = np.repeat(o[:, :1, :], u, axis=1)  # padding repeats each group's first vector
+    wts = np.zeros((g, u))
+    values[run_g, pos] = run_val
+    wts[run_g, pos] = run_w
+    return values.reshape(m, h, u, d), wts.reshape(m, h, u)
 
 
 def exact_entropy(observations: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -53,10 +93,15 @@ def exact_entropy(observations: np.ndarray, weights: np.ndarray) -> np.ndarray:
 
     observations: (plans, particles, horizon, d); weights: (particles,).  Returns (plans, horizon).
     """
-    o = _groups(observations)
-    same = np.all(o[..., :, None, :] == o[..., None, :, :], axis=-1)  # (M, H, P, P)
-    q = same @ weights  # (M, H, P): probability of each particle's own observation
-    return -np.einsum("mhp,p->mh", np.log(q), weights)
+    if observations.shape[1] <= _FEW_PARTICLES:
+        o = np.moveaxis(observations, 1, 2)
+        same = np.all(o[..., :, None, :] == o[..., None, :, :], axis=-1)  # (M, H, P, P)
+        q = same @ weights  # probability of each particle's own observation
+        return np.maximum(-np.einsum("mhp,p->mh", np.log(q), weights), 0.0)
+    _, w = distinct_observations(observations, weights)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        terms = np.where(w > 0.0, w * np.log(w), 0.0)
+    return np.maximum(-terms.sum(axis=-1), 0.0)
 
 
 def kde_entropy(
@@ -69,17 +114,17 @@ def kde_entropy(
 
     observations: (plans, particles, horizon, d); weights: (particles,) normalised.
     n_samples: the sample count for Scott's rule (default 1/Σw²).  Passing the count of the
-    planning particles lets a deduplicated particle set (distinct values with summed weights)
-    give exactly the pairwise KDE of the full set.
+    planning particles lets a merged particle set (distinct values with summed weights) give
+    exactly the pairwise KDE of the full set.
     bandwidth_floor: 0 drops constant dimensions (point mass -> 0 nats); > 0 keeps every
     dimension with h_d >= floor (a point mass then has the floor kernel's entropy).
     Returns (plans, horizon).
     """
-    o = _groups(observations)  # (M, H, P, d)
-    m, h, p, d = o.shape
     n = float(n_samples) if n_samples is not None else 1.0 / float(np.sum(weights**2))
-    mean = np.einsum("mhpd,p->mhd", o, weights)
-    var = np.einsum("mhpd,p->mhd", (o - mean[..., None, :]) ** 2, weights)
+    values, w = weighted_observations(observations, weights)  # (M, H, U, d), (M, H, U)
+    m, h, u, d = values.shape
+    mean = np.einsum("mhud,mhu->mhd", values, w)
+    var = np.einsum("mhud,mhu->mhd", (values - mean[..., None, :]) ** 2, w)
     sigma = np.sqrt(np.maximum(var, 0.0))
     if bandwidth_floor > 0.0:
         kept = np.ones_like(sigma, dtype=bool)
@@ -88,22 +133,23 @@ def kde_entropy(
     dims = kept.sum(axis=-1, keepdims=True)  # (M, H, 1)
     bandwidth = sigma * n ** (-1.0 / (dims + 4.0))
     bandwidth = np.maximum(bandwidth, bandwidth_floor) if bandwidth_floor > 0.0 else np.where(kept, bandwidth, 1.0)
-    log_w = np.log(np.maximum(weights, np.finfo(float).tiny))
     log_norm = np.where(kept, -np.log(bandwidth) - _LOG_SQRT_2PI, 0.0).sum(axis=-1)  # (M, H)
 
-    flat_o = o.reshape(m * h, p, d)
+    flat_v = values.reshape(m * h, u, d)
+    flat_w = w.reshape(m * h, u)
     flat_bw = bandwidth.reshape(m * h, 1, 1, d)
     flat_kept = kept.reshape(m * h, 1, 1, d)
+    log_w = np.log(np.maximum(flat_w, np.finfo(float).tiny))
     out = np.empty(m * h)
-    chunk = max(1, _MAX_PAIR_ELEMENTS // max(1, p * p * d))
+    chunk = max(1, _MAX_PAIR_ELEMENTS // max(1, u * u * d))
     for start in range(0, m * h, chunk):
         sl = slice(start, start + chunk)
-        diff = (flat_o[sl, :, None, :] - flat_o[sl, None, :, :]) / flat_bw[sl]  # direct differences
-        quad = -0.5 * np.where(flat_kept[sl], diff * diff, 0.0).sum(axis=-1)  # (G, P, P)
-        z = quad + log_w
+        diff = (flat_v[sl, :, None, :] - flat_v[sl, None, :, :]) / flat_bw[sl]  # direct differences
+        quad = -0.5 * np.where(flat_kept[sl], diff * diff, 0.0).sum(axis=-1)  # (G, U, U)
+        z = quad + log_w[sl, None, :]
         top = z.max(axis=-1, keepdims=True)
-        log_density = (top[..., 0] + np.log(np.exp(z - top).sum(axis=-1)))  # (G, P)
-        out[sl] = -(log_density @ weights)
+        log_density = top[..., 0] + np.log(np.exp(z - top).sum(axis=-1))  # (G, U)
+        out[sl] = -np.einsum("gu,gu->g", log_density, flat_w[sl])
     return out.reshape(m, h) - log_norm
 
 

@@ -147,7 +147,7 @@ class OcclusionModel:
 
     def summary(self, particles: np.ndarray, weights: np.ndarray) -> dict[str, float]:
         out: dict[str, float] = {}
-        probs = [float(weights @ particles[:, self._site_cols(k)[0]]) for k in range(self.n_sites)]
+        probs = [min(1.0, max(0.0, float(weights @ particles[:, self._site_cols(k)[0]]))) for k in range(self.n_sites)]
         for k, p in enumerate(probs):
             out[f"p_pedestrian_{k}"] = p
         out["p_pedestrian"] = max(probs) if probs else 0.0

@@ -83,3 +83,27 @@ def test_epistemic_value_subtracts_expected_ambiguity_and_efe_sums_the_horizon()
     assert np.isclose(g[0], -(3 * 1.5 + 3 * 2.0))
     with pytest.raises(ValueError, match="estimator"):
         epistemic_value(obs, w, EpistemicConfig("bogus"))
+
+
+def test_distinct_values_give_the_same_entropies_as_all_particles():
+    """Sorting into distinct observations (many particles) agrees with the pairwise estimates."""
+    from aif_traffic.agent.efe import distinct_observations
+
+    rng = np.random.default_rng(3)
+    n = 64
+    obs = np.full((3, n, 4, 2), NULL)
+    seen = rng.random((3, 1, 4, 1)) < 0.5
+    present = (np.arange(n) < 13)[None, :, None, None]
+    obs = np.where(seen & present, [39.0, -2.0], obs)
+    obs[2, :, 3] = rng.normal(size=(n, 2))  # one continuous group: every value distinct
+    w = np.full(n, 1 / n)
+    values, wts = distinct_observations(obs, w)
+    assert values.shape[2] == n and np.allclose(wts.sum(axis=-1), 1.0)
+    p = 13 / n
+    for m in range(2):
+        for h in range(3):
+            expect = binary_entropy(p) if seen[m, 0, h, 0] else 0.0
+            assert np.isclose(exact_entropy(obs, w)[m, h], expect)
+    # the KDE over distinct values equals the brute force over all particles
+    for m, h in ((0, 0), (2, 3)):
+        assert np.isclose(kde_entropy(obs, w)[m, h], brute_force_kde(obs[m, :, h], w, n), rtol=1e-9)

@@ -1,0 +1,78 @@
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import aif_traffic  # noqa: F401
+from aif_traffic.envs import ENV_IDS
+from aif_traffic.envs.occluded_pedestrian import EGO_FIELDS, NULL
+
+
+@pytest.mark.parametrize("env_id", sorted(ENV_IDS))
+def test_every_registered_env_passes_the_checker(env_id):
+    env = gymnasium.make(env_id, render_mode="rgb_array")
+    check_env(env.unwrapped, skip_render_check=False)
+    env.close()
+
+
+def test_renders_rgb_frames_that_show_the_scene_moving():
+    env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    first = env.render()
+    for _ in range(5):
+        env.step(np.array([0.0, 0.0]))
+    later = env.render()
+    assert first.shape == (200, 800, 3) and first.dtype == np.uint8
+    assert first.std() > 10  # not a black (or blank) frame
+    assert np.any(first != later)
+    env.close()
+
+
+def make(config=None):
+    env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", config=config or {}).unwrapped
+    obs, _ = env.reset(seed=0)
+    return env, obs
+
+
+def test_physical_accelerations_and_no_reversing():
+    env, obs = make({"ego": {"x": 0.0, "y": 0.0, "speed": 1.0}})
+    obs, *_ = env.step(np.array([-2.0, 0.5]))
+    assert obs[2] == pytest.approx(0.6)  # vx: 1 - 2 * 0.2
+    assert obs[3] == pytest.approx(0.1)  # vy: 0.5 * 0.2
+    assert obs[4] == pytest.approx(-2.0) and obs[5] == pytest.approx(0.5)
+    for _ in range(3):
+        obs, *_ = env.step(np.array([-5.0, 0.0]))
+    assert obs[2] == 0.0 and obs[7] >= 0.0  # clamped at a standstill
+
+
+def test_site_is_observed_by_line_of_sight_in_the_true_world():
+    env, obs = make({"ego": {"x": 20.0, "y": 0.0, "speed": 10.0}})
+    assert obs[EGO_FIELDS] == 0.0 and obs[EGO_FIELDS + 2] == NULL  # behind the bus corner
+    obs, *_ = env.step(np.array([0.0, 0.0]))  # x = 22
+    assert obs[EGO_FIELDS] == 0.0
+    for _ in range(3):
+        obs, *_ = env.step(np.array([0.0, 0.0]))  # x = 28: past the line of sight at x = 27
+    assert obs[EGO_FIELDS] == 1.0 and obs[EGO_FIELDS + 1] == 0.0  # seen: nobody there
+
+
+def test_a_present_pedestrian_steps_out_and_is_seen_leaving_the_bus_shadow():
+    env, obs = make({"sites": [[39.0, 2.0, 1.0]], "ego": {"x": 10.0, "y": 0.0, "speed": 5.0}})
+    ped = env.pedestrians[0]
+    assert not ped.walking
+    seen_at = None
+    for k in range(20):
+        obs, *_ = env.step(np.array([-1.0, 0.0]))
+        if seen_at is None and obs[EGO_FIELDS + 1] == 1.0:
+            seen_at = k
+    assert ped.walking and ped.position[1] < 2.0  # walked from the right kerb towards the left
+    assert seen_at is not None
+    assert obs[EGO_FIELDS + 2] == pytest.approx(39.0)
+
+
+def test_conflict_when_driving_through_a_pedestrian_in_the_path():
+    env, obs = make({"sites": [[39.0, 2.0, 1.0]], "ego": {"x": 0.0, "y": 0.0, "speed": 10.0}})
+    conflicts = []
+    for _ in range(30):
+        obs, reward, terminated, truncated, info = env.step(np.array([0.0, 0.0]))
+        conflicts.append(info["conflict"])
+    assert any(conflicts)

@@ -1,0 +1,76 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from aif_traffic import io
+from aif_traffic.cli import main
+from aif_traffic.runner import BASE_COLUMNS
+
+
+def test_run_writes_csv_and_sidecar_reproducibly(tmp_path, scenarios_dir, capsys):
+    args = ["run", str(scenarios_dir / "occlusion_1c.toml"), "--seed", "1", "--set", "duration=2.0"]
+    assert main(args + ["--out", str(tmp_path / "a")]) == 0
+    assert main(args + ["--out", str(tmp_path / "b")]) == 0
+    a = tmp_path / "a" / "occlusion_1c" / "highway" / "seed1.csv"
+    b = tmp_path / "b" / "occlusion_1c" / "highway" / "seed1.csv"
+    assert a.read_bytes() == b.read_bytes()
+    columns, rows = io.read_csv(a)
+    assert columns[: len(BASE_COLUMNS)] == BASE_COLUMNS
+    assert len(rows) == 11 and rows[-1]["t"] == pytest.approx(2.0)
+    assert np.isnan(rows[0]["steering"])  # unused by Scenario 1: left empty
+    side = json.loads(a.with_suffix(".json").read_text())
+    assert side["seed"] == 1 and side["backend"] == "highway" and side["scenario"]["duration"] == 2.0
+    assert "resolve_time" in side["metrics"] and side["timing"]["decisions"] == 11
+    assert not list(a.parent.glob("*.part"))  # atomic writes leave no temporary files
+    assert "min_speed" in capsys.readouterr().out
+
+
+def test_plot_and_epistemic_map(tmp_path, scenarios_dir, capsys):
+    main(["run", str(scenarios_dir / "occlusion_1a.toml"), "--set", "duration=1.0", "--out", str(tmp_path)])
+    csv = tmp_path / "occlusion_1a" / "highway" / "seed0.csv"
+    assert main(["plot", str(csv), "--out", str(tmp_path / "p.png")]) == 0
+    assert main(["plot", str(csv), str(csv), "--out", str(tmp_path / "q.png")]) == 0
+    assert main(["epistemic-map", str(scenarios_dir / "occlusion_1c.toml"), "--out", str(tmp_path / "m.png")]) == 0
+    out = capsys.readouterr().out
+    for name in ("p.png", "q.png", "m.png"):
+        assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "gap 12." in out  # the KDE's ~12.7 nats between positions below and beyond the line of sight
+
+
+def test_epistemic_map_is_high_only_beyond_the_line_of_sight(scenarios_dir):
+    from aif_traffic.affordance import epistemic_affordance
+    from aif_traffic.scenario import load_scenario
+
+    s = load_scenario(scenarios_dir / "occlusion_1c.toml")
+    amap = epistemic_affordance(s, np.array([10.0, 22.0, 28.0]), np.array([0.0, 1.4]))
+    low, high = amap.value.min(), amap.value.max()
+    assert low == pytest.approx(0.0, abs=1e-9) and high > 10.0
+    assert amap.value[0].tolist() == pytest.approx([low, low, high])  # centre: beyond x = 27 only
+    assert amap.value[1, 1] == pytest.approx(high)  # at 22 m the left of the lane already sees
+
+
+def test_reproduce_quick_writes_figures_and_summary(tmp_path, scenarios_dir):
+    proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", "reproduce", "--quick", "--quiet",
+                           "--scenarios", str(scenarios_dir), "--out", str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    figs = sorted(p.name for p in (tmp_path / "figures").glob("*.png"))
+    assert figs == ["fig3_sim1a.png", "fig4_sim1b.png", "fig5_sim1c.png", "fig6_sim1d.png", "fig7_epistemic_map.png"]
+    assert len(list(tmp_path.glob("occlusion_1*/highway/seed*.csv"))) == 12
+    summary = (tmp_path / "summary.md").read_text()
+    assert summary.count("\n") == 6 and "| 1c | 3 |" in summary
+
+
+def test_bench_json_reports_latency_per_model():
+    proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", "bench", "--json", "--quick"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    occ = result["occlusion"]
+    for key in ("median_ms", "p90_ms", "particle_steps", "ns_per_particle_step", "sizes"):
+        assert key in occ
+    assert occ["particle_steps"] == 128 * 128 * 20 * 5
+    assert set(occ["variants"]) == {"kde", "exact"}
+    assert result["machine"]["threads"]["OMP_NUM_THREADS"] == "1"

@@ -1,0 +1,84 @@
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from aif_traffic.scenario import ScenarioError, load_scenario, scenario_from_dict
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def base_text(scenarios_dir) -> str:
+    return (scenarios_dir / "occlusion_1a.toml").read_text()
+
+
+def write(tmp_path, text, name="bad.toml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_every_shipped_scenario_is_valid(scenarios_dir):
+    files = sorted(scenarios_dir.glob("*.toml")) + sorted((scenarios_dir / "layouts").glob("*.toml"))
+    assert len(files) >= 7
+    for f in files:
+        s = load_scenario(f)
+        assert s.steps * 0.2 == pytest.approx(s.duration)
+
+
+def test_defaults_fill_what_a_file_leaves_out():
+    s = scenario_from_dict({"name": "x", "model": "occlusion", "duration": 4.0,
+                            "world": {"pedestrian_sites": [{"x": 30.0, "y": -2.0}]}})
+    assert s.belief.p_pedestrian == 0.2 and s.planner.plans == 128 and s.preferences.speed.std == 1.0
+
+
+@pytest.mark.parametrize("edit, key, expected", [
+    (("lane_width = 3.0", "lane_widht = 3.0"), "world.lane_widht", "one of the known keys"),
+    (("particles = 1000", 'particles = "many"'), "belief.particles", "an integer"),
+    (("length = 12.0", "length = -12.0"), "world.occluders[0].length", "a number > 0.0"),
+    (("p_pedestrian = 0.2", "p_pedestrian = 1.5"), "belief.p_pedestrian", "in [0.0, 1.0]"),
+    (("duration = 8.0", "duration = 8.1"), "duration", "a multiple of 0.2 s"),
+    (("lateral = false", "lateral = 1"), "ego.lateral", "true or false"),
+    (('epistemic = "kde"', 'epistemic = "fancy"'), "planner.epistemic", "one of 'kde', 'exact'"),
+    (("x = 30.0\ny = -2.75", "x = 2.0\ny = -1.0"), "world.occluders[0]", "clear of the ego's start"),
+    (("x = 39.0\ny = -2.0", "x = 30.0\ny = -2.0"), "world.pedestrian_sites[0]", "outside every occluder"),
+    (("lane_width = 3.0", "lane_width = 0.0"), "world.lane_width", "> 0.0"),
+])
+def test_bad_files_name_the_file_the_key_and_what_was_expected(tmp_path, scenarios_dir, edit, key, expected):
+    text = base_text(scenarios_dir)
+    assert edit[0] in text
+    path = write(tmp_path, text.replace(edit[0], edit[1], 1))
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(path)
+    msg = str(err.value)
+    assert msg.startswith(str(path)) and f"{key}:" in msg and expected in msg
+
+
+def test_overrides_go_through_the_same_validation(scenarios_dir):
+    s = load_scenario(scenarios_dir / "occlusion_1c.toml", ["belief.p_pedestrian=0.05", "world.occluders[0].x=31"])
+    assert s.belief.p_pedestrian == 0.05 and s.world.occluders[0].x == 31.0
+    s = load_scenario(scenarios_dir / "occlusion_1c.toml", planner__plans=64)
+    assert s.planner.plans == 64
+    with pytest.raises(ScenarioError, match=r"--set|belief.p_pedestrian"):
+        load_scenario(scenarios_dir / "occlusion_1c.toml", ["belief.p_pedestrian=2"])
+    with pytest.raises(ScenarioError, match="index"):
+        load_scenario(scenarios_dir / "occlusion_1c.toml", ["world.occluders[3].x=1"])
+
+
+def test_missing_file_and_broken_toml(tmp_path):
+    with pytest.raises(ScenarioError, match="existing scenario file"):
+        load_scenario(tmp_path / "nope.toml")
+    with pytest.raises(ScenarioError, match="valid TOML"):
+        load_scenario(write(tmp_path, "name = "))
+
+
+@pytest.mark.parametrize("command", ["run", "validate"])
+def test_cli_exits_2_with_one_line_and_no_traceback(tmp_path, scenarios_dir, command):
+    path = write(tmp_path, base_text(scenarios_dir).replace("length = 12.0", "length = -1.0"))
+    proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", command, str(path), "--set", "seed=1"],
+                          capture_output=True, text=True, cwd=tmp_path)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr
+    assert str(path) in lines[0] and "world.occluders[0].length" in lines[0] and "expected a number > 0.0" in lines[0]

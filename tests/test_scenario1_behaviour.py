@@ -1,0 +1,87 @@
+"""The paper's Scenario 1 claims, checked on highway-env over seeds 0-4 (the issue's thresholds)."""
+
+import numpy as np
+import pytest
+
+from tests.conftest import SEEDS
+
+
+def speeds_before_resolve(traj):
+    t, v = traj.column("t"), traj.column("speed")
+    return v[t < traj.metrics["resolve_time"]]
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_1a_uncertain_driver_slows_before_the_line_of_sight_and_recovers(runs, seed):
+    traj = runs("occlusion_1a.toml", seed)
+    m = traj.metrics
+    assert np.isfinite(m["resolve_time"])
+    assert speeds_before_resolve(traj).min() < 8.0
+    assert traj.column("speed")[-1] > 9.0
+    assert not m["conflict"] and not m["collision"]
+    assert np.all(traj.column("y") == 0.0)  # straight only
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_1b_false_certainty_keeps_speed(runs, seed):
+    m = runs("occlusion_1b.toml", seed).metrics
+    assert m["min_speed"] >= 9.5
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_1c_moves_left_and_resolves_earlier_than_1a(runs, seed):
+    c, a = runs("occlusion_1c.toml", seed).metrics, runs("occlusion_1a.toml", seed).metrics
+    assert c["max_left"] >= 0.3
+    assert c["resolve_time"] <= a["resolve_time"] - 0.5
+    assert not c["conflict"] and not c["lane_exit"]
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_1d_prior_zero_drives_straight(runs, seed):
+    traj = runs("occlusion_1d.toml", seed)
+    assert np.abs(traj.column("y")).max() <= 0.15
+    assert traj.metrics["min_speed"] >= 9.5
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_present_pedestrian_is_never_hit(runs, seed):
+    traj = runs("occlusion_pedestrian.toml", seed)
+    m = traj.metrics
+    assert not m["conflict"] and not m["collision"]
+    assert m["min_ped_gap"] >= 2.0  # stops or passes with a 2 m longitudinal margin
+    assert traj.column("p_pedestrian")[-1] == 1.0  # it saw the pedestrian
+    assert traj.column("x")[-1] > 39.0  # and went on once the pedestrian had crossed
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_mirrored_layout_moves_the_other_way(runs, seed):
+    m = runs("layouts/bus_left.toml", seed).metrics
+    assert m["max_right"] >= 0.3 and m["max_left"] <= 0.15
+    assert m["resolve_time"] <= runs("occlusion_1a.toml", seed).metrics["resolve_time"] - 0.5
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_two_occluders_two_sites_resolve_each_site(runs, seed):
+    traj = runs("layouts/two_parked_cars.toml", seed)
+    m = traj.metrics
+    assert np.isfinite(m["resolve_time_0"]) and np.isfinite(m["resolve_time_1"])
+    assert m["resolve_time_0"] < m["resolve_time_1"]
+    p0, p1 = traj.column("p_pedestrian_0"), traj.column("p_pedestrian_1")
+    assert p0[0] == pytest.approx(0.2) and p1[0] == pytest.approx(0.2)
+    assert p0[-1] == 0.0 and p1[-1] == 0.0
+    assert not m["conflict"] and not m["collision"]
+
+
+def test_lower_prior_slows_less(runs):
+    """Belief-dependence of caution: 5 % slows less than 20 %."""
+    low = runs("occlusion_1a.toml", 0, ("belief.p_pedestrian=0.05",)).metrics["min_speed"]
+    assert low > runs("occlusion_1a.toml", 0).metrics["min_speed"]
+
+
+def test_same_scenario_and_seed_give_the_same_bytes(scenarios_dir, runs):
+    from aif_traffic.runner import run_scenario
+    from aif_traffic.scenario import load_scenario
+
+    again = run_scenario(load_scenario(scenarios_dir / "occlusion_1c.toml"), seed=2)
+    assert again.csv_text() == runs("occlusion_1c.toml", 2).csv_text()
+    assert again.csv_text() != runs("occlusion_1c.toml", 3).csv_text()

@@ -66,7 +66,8 @@ def cmd_epistemic_map(args) -> int:
     amap = epistemic_affordance(scenario, np.arange(scenario.ego.x, far + 0.01, args.step), np.linspace(-half, half, 25))
     out = args.out or f"{scenario.name}_epistemic_map.png"
     print(plots.plot_affordance(amap, scenario, out))
-    print(f"  epistemic value per observation: min {amap.value.min() + 0.0:.2f}, max {amap.value.max() + 0.0:.2f} nats "
+    low, high = (round(float(v), 2) + 0.0 for v in (amap.value.min(), amap.value.max()))  # no "-0.00"
+    print(f"  epistemic value per observation: min {low:.2f}, max {high:.2f} nats "
           f"({amap.estimator}); gap {amap.value.max() - amap.value.min():.2f}")
     return 0
 

@@ -45,7 +45,8 @@ def plot_occlusion_run(rows: Sequence[dict], out: str | Path, title: str = "", l
               "p_pedestrian": "belief"}
     for ax, name in zip(axes, panels):
         if reference is not None:
-            ax.plot(_col(reference, "t"), _col(reference, name), "--", color="grey", label=reference_label or None)
+            style = {"drawstyle": "steps-post"} if name in ("ped_observed", "p_pedestrian") else {}
+            ax.plot(_col(reference, "t"), _col(reference, name), "--", color="grey", label=reference_label or None, **style)
         if name == "p_pedestrian":
             p = _col(rows, name)
             ax.step(t, p, where="post", color="tab:blue", label="pedestrian present")

@@ -25,6 +25,7 @@ from highway_env.vehicle.kinematics import Vehicle
 from highway_env.vehicle.objects import Obstacle
 
 from aif_traffic import geometry
+from aif_traffic.kinematics import step_point_mass
 
 NULL = -1000.0
 EGO_FIELDS = 10
@@ -51,13 +52,13 @@ class PointMassVehicle(Vehicle):
             self.command = np.asarray(action, dtype=float)
 
     def step(self, dt: float) -> None:
-        v = self.velocity_xy
-        new = v + self.command * dt
-        new[0] = max(new[0], 0.0)
+        (vx, vy), (ax, ay) = self.velocity_xy, self.command
         if self.crashed:
-            new[:] = 0.0
-        self.accel_xy = (new - v) / dt
-        self.position = self.position + 0.5 * (v + new) * dt
+            ax, ay = -vx / dt, -vy / dt
+        x, vx, ax, y, vy, ay = step_point_mass(self.position[0], vx, self.position[1], vy, ax, ay, dt)
+        self.position = np.array([x, y])
+        self.accel_xy = np.array([ax, ay])
+        new = np.array([vx, vy])
         self.velocity_xy = new
         self.speed = float(np.hypot(*new))
         self.on_state_update()

@@ -25,6 +25,7 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, Triangular
+from aif_traffic.kinematics import step_point_mass
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
@@ -44,17 +45,6 @@ class OcclusionPreferences:
     lane_keeping: Triangular
     conflict: Absolute
     lane_exit: Absolute
-
-
-def step_point_mass(x, vx, y, vy, ax, ay, dt):
-    """One step of the point mass with constant commanded accelerations; forward speed >= 0.
-
-    Returns x, vx, ax_effective, y, vy, ay (arrays broadcast together).
-    """
-    vx_new = np.maximum(vx + ax * dt, 0.0)
-    ax_eff = (vx_new - vx) / dt
-    vy_new = vy + ay * dt
-    return x + 0.5 * (vx + vx_new) * dt, vx_new, ax_eff, y + 0.5 * (vy + vy_new) * dt, vy_new, ay
 
 
 class OcclusionModel:

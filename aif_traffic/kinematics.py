@@ -20,3 +20,29 @@ def step_point_mass(x, vx, y, vy, ax, ay, dt):
     ax_eff = (vx_new - vx) / dt
     vy_new = vy + ay * dt
     return x + 0.5 * (vx + vx_new) * dt, vx_new, ax_eff, y + 0.5 * (vy + vy_new) * dt, vy_new, ay
+
+
+WHEELBASE = 2.5  # [m], kinematic bicycle of Scenario 2
+
+
+def step_bicycle(x, y, theta, delta, v, a, w, noise, dt, wheelbase=WHEELBASE):
+    """One step of the kinematic bicycle in lane coordinates (rear-axle reference point).
+
+    x, y [m], heading theta [rad], steering angle delta [rad], speed v [m/s]; commands: longitudinal
+    acceleration a [m/s^2] and steering rate w [rad/s]; ``noise`` is the steering-angle disturbance
+    of this step [rad], already scaled (a Wiener increment sigma * sqrt(dt) * xi for a steering-rate
+    noise of intensity sigma [rad/s]).  Explicit Euler on the old heading and speed; forward speed
+    >= 0.  Returns x, y, theta, delta, v, a_effective.
+    """
+    x_new = x + v * np.cos(theta) * dt
+    y_new = y + v * np.sin(theta) * dt
+    theta_new = theta + v / wheelbase * np.tan(delta) * dt
+    delta_new = delta + w * dt + noise
+    v_new = np.maximum(v + a * dt, 0.0)
+    return x_new, y_new, theta_new, delta_new, v_new, (v_new - v) / dt
+
+
+def steering_noise_scale(sigma: float, dt: float) -> float:
+    """Std of the per-step steering-angle disturbance for a steering-rate noise sigma [rad/s]:
+    sigma * sqrt(dt) (the Wiener increment of white noise on the steering rate) [rad]."""
+    return float(sigma * np.sqrt(dt))

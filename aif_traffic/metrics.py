@@ -42,7 +42,46 @@ def occlusion_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     return out
 
 
-METRICS = {"occlusion": occlusion_metrics}
+def _runs(mask: np.ndarray) -> list[int]:
+    """Lengths of the runs of True in a boolean sequence."""
+    runs, n = [], 0
+    for m in mask:
+        if m:
+            n += 1
+        elif n:
+            runs.append(n)
+            n = 0
+    if n:
+        runs.append(n)
+    return runs
+
+
+STEERING_REVERSAL = 0.0025  # [rad], the paper's threshold on the front wheel angle
+
+
+def timesharing_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
+    """mean_speed, sdlp (std of y), steering_reversals (steps with |δ| > 0.0025 rad, as the paper
+    defines them), offroad_glances per minute, mean_offroad_glance [s], eyes_off_road (fraction of
+    steps), lane_exits (count of departures from the lane)."""
+    col = lambda name: np.array([r[name] for r in rows], dtype=float)  # noqa: E731
+    off = col("gaze") < 0.5
+    glances = _runs(off)
+    dt = float(rows[1]["t"] - rows[0]["t"]) if len(rows) > 1 else 0.2
+    minutes = (float(rows[-1]["t"] - rows[0]["t"]) + dt) / 60.0
+    exits = col("lane_exit") > 0.5
+    return {
+        "mean_speed": float(np.mean(col("speed"))),
+        "sdlp": float(np.std(col("y"))),
+        "steering_reversals": int(np.sum(np.abs(col("steering")) > STEERING_REVERSAL)),
+        "offroad_glances": len(glances) / minutes,
+        "mean_offroad_glance": float(np.mean(glances) * dt) if glances else 0.0,
+        "eyes_off_road": float(np.mean(off)),
+        "lane_exits": int(np.sum(exits[1:] & ~exits[:-1]) + int(exits[0])),
+        "max_y_std": float(np.nanmax(col("y_std"))),
+    }
+
+
+METRICS = {"occlusion": occlusion_metrics, "timesharing": timesharing_metrics}
 
 
 def summary_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:

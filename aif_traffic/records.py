@@ -49,3 +49,5 @@ class Observation:
     ped_position: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     conflict: bool = False
     lane_exit: bool = False
+    crossed_left: bool = False  # rumble strip: the ego is beyond the left lane edge
+    crossed_right: bool = False

@@ -77,17 +77,20 @@ class Trajectory:
         return pd.DataFrame(self.rows, columns=self.columns)
 
 
+TRUTH_COLUMNS = ("x", "y", "heading", "speed", "vx", "vy", "ax", "ay", "steering", "steering_rate", "gaze",
+                 "conflict", "lane_exit", "ped_gap", "collision")
+
+
 def _row(step: int, obs: Observation, diag, truth: dict, n_sites: int) -> dict[str, Any]:
-    row: dict[str, Any] = {
-        "step": step, "t": obs.t, "x": obs.x, "y": obs.y, "heading": obs.heading, "speed": obs.speed,
-        "vx": obs.vx, "vy": obs.vy, "ax": obs.ax, "ay": obs.ay, "steering": obs.steering,
-        "steering_rate": obs.steering_rate, "gaze": obs.gaze,
+    """One CSV row: the true world (kinematics, events), what the driver saw of the sites, its
+    belief and the selected policy's values."""
+    row: dict[str, Any] = {"step": step, "t": obs.t}
+    row.update({k: truth.get(k) for k in TRUTH_COLUMNS})
+    row.update({
         "ped_observed": bool(np.all(obs.ped_observed)) if n_sites else None,
         "p_pedestrian": diag.belief.get("p_pedestrian"), "y_std": diag.belief.get("y_std"),
-        "conflict": obs.conflict, "lane_exit": obs.lane_exit,
         "pragmatic": diag.pragmatic, "epistemic": diag.epistemic, "efe": diag.efe,
-        "ped_gap": truth.get("ped_gap"), "collision": truth.get("collision"),
-    }
+    })
     if n_sites > 1:
         for k in range(n_sites):
             row[f"ped_observed_{k}"] = bool(obs.ped_observed[k])

@@ -84,6 +84,7 @@ class World:
     lane_width: float = spec(3.0, lo=0.0, lo_open=True, unit="m")
     speed_limit: float = spec(10.0, lo=0.0, lo_open=True, unit="m/s")
     sumo_config: str = spec("", doc="SUMO configuration for the sumo backend")
+    steering_noise: float = spec(0.001, lo=0.0, hi=1.0, unit="rad/s", doc="white noise on the steering rate (timesharing)")
     occluders: list[Occluder] = spec(factory=list)
     pedestrian_sites: list[PedestrianSite] = spec(factory=list)
     pedestrian: PedestrianMotion = spec(factory=PedestrianMotion)
@@ -113,6 +114,8 @@ class GaussianPreference:
 class Preferences:
     speed: GaussianPreference = spec(factory=lambda: GaussianPreference(10.0, 1.0))
     acceleration: GaussianPreference = spec(factory=lambda: GaussianPreference(0.0, 0.5))
+    steering_rate: GaussianPreference = spec(factory=lambda: GaussianPreference(0.0, 0.005))
+    gaze_on_road: float = spec(-7.0, lo=-1000.0, hi=0.0, doc="log P(on-road glance); 0 = never look away")
     lane_keeping: Literal["triangular"] = spec("triangular")
     safe_distance: float = spec(2.0, lo=0.0, lo_open=True, unit="m")
     conflict: float = spec(-10000.0, hi=0.0, hi_open=True, doc="log-penalty of a conflict event")
@@ -130,7 +133,12 @@ class Planner:
     lateral_init_std: float = spec(0.5, lo=0.0, lo_open=True, unit="m/s^2", doc="initial CEM std of the lateral acceleration")
     acceleration_bounds: tuple[float, float] = spec((-6.0, 3.0), unit="m/s^2")
     lateral_acceleration_bounds: tuple[float, float] = spec((-2.0, 2.0), unit="m/s^2")
-    epistemic: Literal["kde", "exact"] = spec("kde", doc="predictive-entropy estimator")
+    steering_rate_bounds: tuple[float, float] = spec((-0.1, 0.1), unit="rad/s")
+    steering_init_std: float = spec(0.005, lo=0.0, lo_open=True, unit="rad/s", doc="initial CEM std of the steering rate")
+    gaze_init_on: float = spec(0.5, lo=0.0, hi=1.0, lo_open=True, hi_open=True, doc="initial CEM P(on-road glance)")
+    observation_noise: tuple[float, float] = spec((1e-4, 1e-3), doc="[m, rad]: finest lateral position and heading "
+                                                  "the driver tells apart (timesharing KDE floor and sensor noise)")
+    epistemic: Literal["kde", "exact", "gaussian"] = spec("kde", doc="predictive-entropy estimator")
     epistemic_weight: float = spec(1.0, lo=0.0, doc="precision on the epistemic term")
     kde_null: float = spec(-1000.0, doc="placeholder coordinate of a null (unseen) observation")
     kde_bandwidth_floor: float = spec(0.0, lo=0.0, doc="0: drop constant dimensions")
@@ -139,7 +147,7 @@ class Planner:
 @dataclass(frozen=True)
 class Scenario:
     name: str = spec()
-    model: Literal["occlusion"] = spec()
+    model: Literal["occlusion", "timesharing"] = spec()
     duration: float = spec(lo=DT, hi=3600.0, unit="s")
     description: str = spec("")
     seed: int = spec(0, lo=0, hi=2**32 - 1)
@@ -215,10 +223,7 @@ def _convert(tp, value, meta: dict, source: str, key: str):
         args = typing.get_args(tp)
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
             raise ScenarioError(source, key, expected, value)
-        out = tuple(_convert(a, v, {}, source, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
-        if any(b < a for a, b in zip(out, out[1:])):
-            raise ScenarioError(source, key, expected + " in ascending order", list(value))
-        return out
+        return tuple(_convert(a, v, {}, source, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
     if tp is bool:
         if not isinstance(value, bool):
             raise ScenarioError(source, key, expected, value)
@@ -269,7 +274,8 @@ def _check_geometry(s: Scenario) -> None:
     if not _multiple_of_dt(s.planner.horizon):
         raise ScenarioError(src, "planner.horizon", f"a multiple of {DT} s", s.planner.horizon)
     for key, (lo, hi) in (("planner.acceleration_bounds", s.planner.acceleration_bounds),
-                          ("planner.lateral_acceleration_bounds", s.planner.lateral_acceleration_bounds)):
+                          ("planner.lateral_acceleration_bounds", s.planner.lateral_acceleration_bounds),
+                          ("planner.steering_rate_bounds", s.planner.steering_rate_bounds)):
         if not lo <= 0.0 <= hi:
             raise ScenarioError(src, key, "[low, high] with low <= 0 <= high", [lo, hi])
     half = w.lane_width / 2.0
@@ -277,6 +283,12 @@ def _check_geometry(s: Scenario) -> None:
         raise ScenarioError(src, "ego.y", f"a start inside the lane, |y| < {half} m", s.ego.y)
     if s.model == "occlusion" and not w.pedestrian_sites:
         raise ScenarioError(src, "world.pedestrian_sites", "at least one site for the occlusion model")
+    supported = {"occlusion": ("kde", "exact"), "timesharing": ("kde", "gaussian")}[s.model]
+    if s.planner.epistemic not in supported:
+        raise ScenarioError(src, "planner.epistemic", f"one of {', '.join(map(repr, supported))} for model {s.model!r}",
+                            s.planner.epistemic)
+    if min(s.planner.observation_noise) <= 0.0:
+        raise ScenarioError(src, "planner.observation_noise", "two numbers > 0", list(s.planner.observation_noise))
     if not w.occluders:
         return
     boxes = geometry.boxes_array([o.box() for o in w.occluders])

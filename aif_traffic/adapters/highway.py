@@ -1,25 +1,34 @@
 """highway-env backend: our gymnasium envs stepped at 5 Hz, frames converted to the road frame.
 
 highway-env draws +y to the driver's right; the road frame has +y to the left (ISO 8855).  The
-adapter mirrors y (and headings) both ways: scenario → env config, env observation → record,
-action record → env action.  Accelerations go to the vehicle as physical values (m/s²).
+adapter mirrors y (and headings, steering) both ways: scenario → env config, env observation →
+record, action record → env action.  Commands go to the vehicle as physical values (m/s², rad/s).
+One :class:`EnvBinding` per scenario model says how.
 """
 
 from __future__ import annotations
 
 import importlib.metadata
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
 
 import gymnasium
 import numpy as np
 
-from aif_traffic.envs import register_envs
-from aif_traffic.envs.occluded_pedestrian import EGO_FIELDS, NULL, SITE_FIELDS
+from aif_traffic.envs import occluded_pedestrian, register_envs
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
-ENV_ID = {"occlusion": "aif_traffic/OccludedPedestrian-v0"}
+NAN = float("nan")
 
 
+def _mirror(value: float) -> float:
+    """-value without producing a negative zero (so a straight drive prints y = 0, not -0)."""
+    return 0.0 - float(value)
+
+
+# -- Scenario 1 ---------------------------------------------------------------------------------
 def occlusion_env_config(scenario: Scenario) -> dict:
     """The OccludedPedestrian-v0 config of a scenario (road frame → highway-env frame)."""
     w = scenario.world
@@ -41,21 +50,97 @@ def occlusion_env_config(scenario: Scenario) -> dict:
     }
 
 
-def _mirror(value: float) -> float:
-    """-value without producing a negative zero (so a straight drive prints y = 0, not -0)."""
-    return 0.0 - float(value)
-
-
-def observation_from_vector(vec: np.ndarray, n_sites: int, t: float) -> Observation:
+def occlusion_observation(vec: np.ndarray, scenario: Scenario, t: float) -> Observation:
     """An OccludedPedestrian-v0 observation vector as a road-frame record."""
-    x, y, vx, vy, ax, ay, heading, speed, conflict, lane_exit = vec[:EGO_FIELDS]
-    sites = vec[EGO_FIELDS:].reshape(n_sites, SITE_FIELDS)
-    position = np.where(sites[:, 2:4] == NULL, np.nan, sites[:, 2:4] * [1.0, -1.0])
+    ego = occluded_pedestrian.EGO_FIELDS
+    x, y, vx, vy, ax, ay, heading, speed, conflict, lane_exit = vec[:ego]
+    sites = vec[ego:].reshape(len(scenario.world.pedestrian_sites), occluded_pedestrian.SITE_FIELDS)
+    position = np.where(sites[:, 2:4] == occluded_pedestrian.NULL, np.nan, sites[:, 2:4] * [1.0, -1.0])
+    half = scenario.world.lane_width / 2.0
     return Observation(
         t=t, x=float(x), y=_mirror(y), heading=_mirror(heading), speed=float(speed), vx=float(vx), vy=_mirror(vy),
         ax=float(ax), ay=_mirror(ay), ped_observed=sites[:, 0] > 0.5, ped_present=sites[:, 1] > 0.5,
         ped_position=position, conflict=bool(conflict > 0.5), lane_exit=bool(lane_exit > 0.5),
+        crossed_left=bool(-y > half), crossed_right=bool(-y < -half),
     )
+
+
+def occlusion_action(action: Action) -> np.ndarray:
+    return np.array([action.acceleration, -action.lateral_acceleration])
+
+
+def occlusion_truth(env) -> dict[str, Any]:
+    v = env.vehicle
+    gap = env.ped_gap()
+    return {"x": float(v.position[0]), "y": _mirror(v.position[1]), "heading": _mirror(v.travel_heading),
+            "speed": float(v.speed), "vx": float(v.velocity_xy[0]), "vy": _mirror(v.velocity_xy[1]),
+            "ax": float(v.accel_xy[0]), "ay": _mirror(v.accel_xy[1]), "steering": NAN, "steering_rate": NAN,
+            "gaze": 1, "conflict": bool(env._last_conflict), "lane_exit": env._lane_exit(),
+            "ped_gap": NAN if gap is None else gap, "collision": bool(v.crashed)}
+
+
+# -- Scenario 2 ---------------------------------------------------------------------------------
+def timesharing_env_config(scenario: Scenario) -> dict:
+    """The GazeLane-v0 config of a scenario."""
+    pl = scenario.planner
+    return {
+        "simulation_frequency": 15,
+        "policy_frequency": 5,
+        "duration": scenario.duration,
+        "lane_width": scenario.world.lane_width,
+        "speed_limit": scenario.world.speed_limit,
+        "steering_noise": scenario.world.steering_noise,
+        "ego": {"x": scenario.ego.x, "y": -scenario.ego.y, "speed": scenario.ego.speed},
+        "acceleration_range": list(pl.acceleration_bounds),
+        "steering_rate_range": [-pl.steering_rate_bounds[1], -pl.steering_rate_bounds[0]],
+    }
+
+
+def timesharing_observation(vec: np.ndarray, scenario: Scenario, t: float) -> Observation:
+    """A GazeLane-v0 observation vector as a road-frame record (NaN where the gaze mask hides)."""
+    x, y, heading, steering, speed, acc, rate, gaze, left, right = vec
+    on = gaze > 0.5
+    seen = (lambda v: float(v)) if on else (lambda v: NAN)
+    heading_road = _mirror(heading) if on else NAN
+    return Observation(
+        t=t, x=seen(x), y=_mirror(y) if on else NAN, heading=heading_road, speed=float(speed),
+        vx=speed * math.cos(heading_road) if on else NAN, vy=speed * math.sin(heading_road) if on else NAN,
+        ax=float(acc), ay=NAN, steering=_mirror(steering) if on else NAN, steering_rate=_mirror(rate),
+        gaze=int(on), lane_exit=bool(left > 0.5 or right > 0.5), crossed_left=bool(left > 0.5),
+        crossed_right=bool(right > 0.5),
+    )
+
+
+def timesharing_action(action: Action) -> np.ndarray:
+    return np.array([action.acceleration, -action.steering_rate, float(action.gaze)])
+
+
+def timesharing_truth(env) -> dict[str, Any]:
+    x, y, th, dl, v, a = env.vehicle.state
+    left, right = env._crossed()
+    return {"x": float(x), "y": float(y) + 0.0, "heading": float(th) + 0.0, "speed": float(v),
+            "vx": float(v * math.cos(th)), "vy": float(v * math.sin(th)) + 0.0, "ax": float(a), "ay": NAN,
+            "steering": float(dl) + 0.0, "steering_rate": _mirror(env.vehicle.command[1]), "gaze": int(env.gaze),
+            "conflict": False, "lane_exit": bool(left or right), "ped_gap": NAN, "collision": bool(env.vehicle.crashed)}
+
+
+@dataclass(frozen=True)
+class EnvBinding:
+    """How one scenario model maps onto one of our gymnasium envs."""
+
+    env_id: str
+    config: Callable[[Scenario], dict]
+    observation: Callable[[np.ndarray, Scenario, float], Observation]
+    action: Callable[[Action], np.ndarray]
+    truth: Callable[[Any], dict[str, Any]]
+
+
+BINDINGS = {
+    "occlusion": EnvBinding("aif_traffic/OccludedPedestrian-v0", occlusion_env_config, occlusion_observation,
+                            occlusion_action, occlusion_truth),
+    "timesharing": EnvBinding("aif_traffic/GazeLane-v0", timesharing_env_config, timesharing_observation,
+                              timesharing_action, timesharing_truth),
+}
 
 
 class HighwayWorld:
@@ -65,29 +150,28 @@ class HighwayWorld:
     dt = DT
 
     def __init__(self, scenario: Scenario, render_mode: str | None = None):
-        if scenario.model not in ENV_ID:
+        if scenario.model not in BINDINGS:
             raise ValueError(f"no highway-env scenario for model {scenario.model!r}")
         register_envs()
         self.scenario = scenario
-        self.n_sites = len(scenario.world.pedestrian_sites)
-        self.env = gymnasium.make(ENV_ID[scenario.model], config=occlusion_env_config(scenario),
+        self.binding = BINDINGS[scenario.model]
+        self.env = gymnasium.make(self.binding.env_id, config=self.binding.config(scenario),
                                   render_mode=render_mode, disable_env_checker=True)
         self.t = 0.0
 
     def reset(self, seed: int) -> Observation:
         vec, _ = self.env.reset(seed=seed)
         self.t = 0.0
-        return observation_from_vector(vec, self.n_sites, self.t)
+        return self.binding.observation(vec, self.scenario, self.t)
 
     def step(self, action: Action) -> Observation:
-        vec, *_ = self.env.step(np.array([action.acceleration, -action.lateral_acceleration]))
+        vec, *_ = self.env.step(self.binding.action(action))
         self.t = round(self.t + self.dt, 10)
-        return observation_from_vector(vec, self.n_sites, self.t)
+        return self.binding.observation(vec, self.scenario, self.t)
 
-    def ground_truth(self) -> dict[str, float]:
-        env = self.env.unwrapped
-        gap = env.ped_gap()
-        return {"ped_gap": float("nan") if gap is None else gap, "collision": bool(env.vehicle.crashed)}
+    def ground_truth(self) -> dict[str, Any]:
+        """The true ego state in the road frame and the true-world events (for the CSV and metrics)."""
+        return self.binding.truth(self.env.unwrapped)
 
     def render(self) -> np.ndarray | None:
         return self.env.render()

@@ -94,13 +94,16 @@ class ActiveInferenceAgent:
         """
         rollout = self.model.rollout(particles, plans, self.rng)
         prag = pragmatic_value(rollout.log_preference, weights)
-        epi = epistemic_value(
-            rollout.observations,
-            weights,
-            self.config.epistemic,
-            ambiguity=rollout.ambiguity,
-            n_samples=self.config.planning_particles,
-        )
+        if rollout.epistemic is not None:
+            epi = rollout.epistemic
+        else:
+            epi = epistemic_value(
+                rollout.observations,
+                weights,
+                self.config.epistemic,
+                ambiguity=rollout.ambiguity,
+                n_samples=self.config.planning_particles,
+            )
         return prag, epi, expected_free_energy(prag, epi, self.config.epistemic.weight)
 
     def infer_policies(self):

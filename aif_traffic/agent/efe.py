@@ -153,6 +153,57 @@ def kde_entropy(
     return out.reshape(m, h) - log_norm
 
 
+def gaussian_information(values: np.ndarray, weights: np.ndarray, noise: np.ndarray) -> np.ndarray:
+    """Closed-form epistemic value of a noisy look at continuous states [nats].
+
+    The mutual information between states s ~ N(μ, Σ) (Σ the weighted covariance of the particles'
+    predicted observations) and o = s + ε, ε ~ N(0, diag(noise²)):
+    H[Q(o)] - H[P(o|s)] = ½ log det(I + Σ / noise²).  Exact when the predictive distribution is
+    Gaussian.  values: (G, P, d); weights: (P,); noise: (d,).  Returns (G,).
+    """
+    z = values / noise
+    dz = z - np.einsum("gpd,p->gd", z, weights)[:, None, :]
+    if z.shape[-1] == 2:  # the common case (y, θ): the 2 x 2 determinant by hand
+        a = (dz[..., 0] ** 2) @ weights
+        b = (dz[..., 0] * dz[..., 1]) @ weights
+        c = (dz[..., 1] ** 2) @ weights
+        return 0.5 * np.log((1.0 + a) * (1.0 + c) - b * b)
+    cov = np.einsum("gpd,gpe,p->gde", dz, dz, weights) + np.eye(values.shape[-1])
+    return 0.5 * np.linalg.slogdet(cov)[1]
+
+
+def loo_kde_information(values: np.ndarray, weights: np.ndarray, floor: np.ndarray,
+                        n_samples: float | None = None) -> np.ndarray:
+    """Leave-one-out Gaussian-KDE predictive entropy minus the floor kernel's entropy [nats].
+
+    The predictive density at each particle's observation is estimated from the *other* particles
+    (p̂_-i(o_i) = Σ_j≠i w_j K_h(o_i - o_j) / (1 - w_i)), with a per-dimension Scott bandwidth floored
+    at ``floor`` (the finest differences the driver can tell apart).  Subtracting the same estimate
+    for a point mass, Σ_d log(floor_d √(2π)) (the ambiguity of an observation of that resolution),
+    makes a point mass (every particle predicting the same observation, or the null) worth 0; a
+    wide Gaussian cloud is worth about Σ_d log(σ_d / floor_d) + d/2.
+    values: (G, P, d); weights: (P,); floor: (d,).  Returns (G,).
+    """
+    g, p, d = values.shape
+    n = float(n_samples) if n_samples is not None else 1.0 / float(np.sum(weights**2))
+    mean = np.einsum("gpd,p->gd", values, weights)
+    sigma = np.sqrt(np.maximum(np.einsum("gpd,p->gd", (values - mean[:, None, :]) ** 2, weights), 0.0))
+    h = np.maximum(sigma * n ** (-1.0 / (d + 4.0)), floor)  # (G, d)
+    scaled = (values / h[:, None, :]).astype(np.float32)  # float32: ample for kernel sums
+    quad = np.zeros((g, p, p), dtype=np.float32)
+    for k in range(d):
+        diff = scaled[:, :, None, k] - scaled[:, None, :, k]
+        quad += diff * diff
+    kernel = np.exp(-0.5 * quad) * weights.astype(np.float32)  # (G, P, P): w_j K(o_i - o_j), unnormalised
+    idx = np.arange(p)
+    kernel[:, idx, idx] = 0.0
+    loo = kernel.sum(axis=-1, dtype=np.float64) / (1.0 - weights)  # (G, P)
+    log_norm = np.log(h).sum(axis=-1) + d * _LOG_SQRT_2PI  # (G,)
+    entropy = -(np.log(np.maximum(loo, np.finfo(float).tiny)) @ weights) + log_norm
+    point_mass = np.sum(np.log(floor)) + d * _LOG_SQRT_2PI  # this estimate for identical observations
+    return entropy - point_mass
+
+
 @dataclass(frozen=True)
 class EpistemicConfig:
     """How epistemic value is estimated and weighted."""

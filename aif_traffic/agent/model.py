@@ -18,7 +18,8 @@ class ActionSpace:
 
     ``categories[i]`` is 0 for a continuous dimension and k >= 2 for a discrete one taking the
     values 0..k-1 (gaze).  A continuous dimension with low == high is held fixed.
-    ``init_std`` is the CEM's initial standard deviation per continuous dimension.
+    ``init_std`` is the CEM's initial standard deviation per continuous dimension;
+    ``init_probs[i]`` the initial categorical of a discrete dimension (uniform when absent).
     """
 
     names: tuple[str, ...]
@@ -26,6 +27,13 @@ class ActionSpace:
     high: tuple[float, ...]
     init_std: tuple[float, ...]
     categories: tuple[int, ...]
+    init_probs: dict[int, tuple[float, ...]] | None = None
+
+    def initial_probs(self, i: int) -> np.ndarray:
+        k = self.categories[i]
+        if self.init_probs and i in self.init_probs:
+            return np.asarray(self.init_probs[i], dtype=float)
+        return np.full(k, 1.0 / k)
 
     @property
     def dim(self) -> int:
@@ -45,11 +53,15 @@ class Rollout:
         entering the predictive entropy (null observations encoded as the model's placeholder).
     ambiguity: (plans, particles, horizon) entropy of P(o|s), or None when observations are a
         deterministic function of the state.
+    epistemic: (plans, horizon) epistemic value computed by the model itself (for models whose
+        observations need a model-specific estimator, e.g. masked continuous observations); when
+        given, ``observations`` and ``ambiguity`` are not used.
     """
 
     log_preference: np.ndarray
-    observations: np.ndarray
+    observations: np.ndarray | None = None
     ambiguity: np.ndarray | None = None
+    epistemic: np.ndarray | None = None
 
 
 class GenerativeModel(Protocol):

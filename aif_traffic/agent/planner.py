@@ -54,12 +54,17 @@ class CEMPlanner:
         self.reset()
 
     def reset(self) -> None:
-        """Forget the previous solution (zero mean, uniform categoricals)."""
+        """Forget the previous solution (zero mean, initial categoricals)."""
         h = self.config.horizon
         self._mean = np.clip(np.zeros((h, len(self._cont))), self._low[self._cont], self._high[self._cont])
-        self._probs = np.zeros((h, len(self._disc), self._kmax))
+        self._probs = self._initial_probs()
+
+    def _initial_probs(self) -> np.ndarray:
+        """(horizon, discrete dims, max categories) initial categoricals."""
+        probs = np.zeros((self.config.horizon, len(self._disc), self._kmax))
         for j, i in enumerate(self._disc):
-            self._probs[:, j, : self.space.categories[i]] = 1.0 / self.space.categories[i]
+            probs[:, j, : self.space.categories[i]] = self.space.initial_probs(i)
+        return probs
 
     def _sample(self, mean, std, probs, rng) -> np.ndarray:
         m, h = self.config.plans, self.config.horizon
@@ -109,8 +114,5 @@ class CEMPlanner:
         """Warm start for the next decision: shift by one step, repeat the last one."""
         self._mean = np.concatenate([mean[1:], mean[-1:]], axis=0)
         shifted = np.concatenate([probs[1:], probs[-1:]], axis=0)
-        uniform = np.zeros_like(shifted)
-        for j, i in enumerate(self._disc):
-            uniform[:, j, : self.space.categories[i]] = 1.0 / self.space.categories[i]
         # keep discrete parts explorable: a categorical that collapsed to one value never recovers
-        self._probs = 0.5 * shifted + 0.5 * uniform
+        self._probs = 0.5 * shifted + 0.5 * self._initial_probs()

@@ -4,6 +4,7 @@ from gymnasium.envs.registration import register, registry
 
 ENV_IDS = {
     "aif_traffic/OccludedPedestrian-v0": "aif_traffic.envs.occluded_pedestrian:OccludedPedestrianEnv",
+    "aif_traffic/GazeLane-v0": "aif_traffic.envs.gaze_lane:GazeLaneEnv",
 }
 
 

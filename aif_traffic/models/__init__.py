@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from aif_traffic.agent import ActiveInferenceAgent, AgentConfig, CEMConfig, EpistemicConfig
 from aif_traffic.models.occlusion import OcclusionModel
+from aif_traffic.models.timesharing import TimesharingModel
 from aif_traffic.scenario import DT, Scenario
 
-MODELS = {"occlusion": OcclusionModel}
+MODELS = {"occlusion": OcclusionModel, "timesharing": TimesharingModel}
 
 
 def make_model(scenario: Scenario):
@@ -29,4 +30,4 @@ def make_agent(scenario: Scenario, seed: int | None = None) -> ActiveInferenceAg
     return ActiveInferenceAgent(make_model(scenario), agent_config(scenario), seed=scenario.seed if seed is None else seed)
 
 
-__all__ = ["MODELS", "OcclusionModel", "agent_config", "make_agent", "make_model"]
+__all__ = ["MODELS", "OcclusionModel", "TimesharingModel", "agent_config", "make_agent", "make_model"]

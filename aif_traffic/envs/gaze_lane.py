@@ -1,0 +1,160 @@
+"""``aif_traffic/GazeLane-v0``: a straight single lane seen only while the gaze is on the road.
+
+A highway-env scenario in highway-env's frame (y to the driver's right).  The ego is a kinematic
+bicycle (:func:`aif_traffic.kinematics.step_bicycle`) driven by physical commands
+``[acceleration (m/s²), steering rate (rad/s), gaze (>= 0.5: on road)]``; white noise of
+intensity ``steering_noise`` (rad/s) disturbs its steering angle in every simulation step.
+The env's own sensor applies the gaze mask: while the gaze is off the road, the position,
+heading and steering angle are ``NULL`` (-1000); speed, acceleration, steering rate, the gaze
+and the rumble strips (lane edge crossed left / right) are always observed.
+
+Observation vector (float64): ``[x, y, heading, steering, speed, acceleration, steering_rate,
+gaze, crossed_left, crossed_right]``.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from highway_env import utils
+from highway_env.envs.common.abstract import AbstractEnv
+from highway_env.road.lane import LineType, StraightLane
+from highway_env.road.road import Road, RoadNetwork
+from highway_env.vehicle.kinematics import Vehicle
+
+from aif_traffic.kinematics import step_bicycle
+
+NULL = -1000.0
+OBS_FIELDS = 10
+MASKED = (0, 1, 2, 3)  # x, y, heading, steering: seen only on road
+
+
+class BicycleEgo(Vehicle):
+    """Kinematic bicycle with a steering-angle state, integrated in the road frame (y left)."""
+
+    def __init__(self, road, x: float, y: float, speed: float, rng: np.random.Generator, noise: float):
+        super().__init__(road, [x, -y], heading=0.0, speed=speed)
+        self.state = np.array([x, y, 0.0, 0.0, speed, 0.0])  # road frame: x, y, θ, δ, v, a
+        self.command = np.zeros(2)  # a [m/s^2], w [rad/s]
+        self.rng = rng
+        self.noise = noise  # steering-rate noise intensity [rad/s]
+        self.color = (50, 200, 0)
+
+    def act(self, action=None) -> None:
+        if action is not None:
+            self.command = np.asarray(action, dtype=float)
+
+    def step(self, dt: float) -> None:
+        x, y, th, dl, v, _ = self.state
+        disturbance = self.noise * np.sqrt(dt) * self.rng.standard_normal()
+        self.state = np.array(step_bicycle(x, y, th, dl, v, self.command[0], self.command[1], disturbance, dt), dtype=float)
+        self.position = np.array([self.state[0], -self.state[1]])
+        self.heading = -float(self.state[2])
+        self.speed = float(self.state[4])
+        self.on_state_update()
+
+
+class GazeLaneEnv(AbstractEnv):
+    """Scenario 2 world for highway-env."""
+
+    @classmethod
+    def default_config(cls) -> dict:
+        config = super().default_config()
+        utils.update_config(config, {
+            "simulation_frequency": 15,  # [Hz]
+            "policy_frequency": 5,  # [Hz]
+            "duration": 30.0,  # [s]
+            "lane_width": 3.0,  # [m]
+            "speed_limit": 10.0,  # [m/s]
+            "steering_noise": 0.001,  # [rad/s]
+            "ego": {"x": 0.0, "y": 0.0, "speed": 10.0},
+            "acceleration_range": [-5.0, 5.0],  # [m/s^2]
+            "steering_rate_range": [-0.5, 0.5],  # [rad/s]
+            "screen_width": 800,
+            "screen_height": 150,
+            "scaling": 7.0,
+            "centering_position": [0.3, 0.5],
+        })
+        return config
+
+    def define_spaces(self) -> None:
+        c = self.config
+        lo = [c["acceleration_range"][0], c["steering_rate_range"][0], 0.0]
+        hi = [c["acceleration_range"][1], c["steering_rate_range"][1], 1.0]
+        self.action_space = spaces.Box(low=np.array(lo), high=np.array(hi), dtype=np.float64)
+        self.observation_space = spaces.Box(low=-np.inf, high=np.inf, shape=(OBS_FIELDS,), dtype=np.float64)
+
+    def _reset(self) -> None:
+        c = self.config
+        net = RoadNetwork()
+        length = c["ego"]["x"] + 1.5 * c["speed_limit"] * c["duration"] + 100.0
+        net.add_lane("a", "b", StraightLane([-20.0, 0.0], [length, 0.0], width=c["lane_width"],
+                                            line_types=(LineType.CONTINUOUS_LINE, LineType.CONTINUOUS_LINE),
+                                            speed_limit=c["speed_limit"]))
+        self.road = Road(network=net, np_random=self.np_random, record_history=c["show_trajectories"])
+        ego = BicycleEgo(self.road, c["ego"]["x"], 0.0 - c["ego"]["y"], c["ego"]["speed"], self.np_random,
+                         c["steering_noise"])  # the config is in highway-env's frame, the state in the road frame
+        self.road.vehicles.append(ego)
+        self.vehicle = ego
+        self.gaze = 1
+
+    def _crossed(self) -> tuple[bool, bool]:
+        half = self.config["lane_width"] / 2.0
+        y = self.vehicle.state[1]
+        return bool(y > half), bool(y < -half)
+
+    def _observe(self) -> np.ndarray:
+        x, y, th, dl, v, a = self.vehicle.state
+        left, right = self._crossed()
+        obs = np.array([x, 0.0 - y, 0.0 - th, 0.0 - dl, v, a, 0.0 - self.vehicle.command[1], float(self.gaze),
+                        float(left), float(right)])  # 0.0 - value: mirrored without negative zeros
+        if not self.gaze:
+            obs[list(MASKED)] = NULL
+        return obs
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        gym.Env.reset(self, seed=seed)
+        if options and "config" in options:
+            self.configure(options["config"])
+        self.update_metadata()
+        self.time = 0.0
+        self.steps = 0
+        self.done = False
+        self._reset()
+        self.define_spaces()
+        obs = self._observe()
+        return obs, self._info(obs)
+
+    def step(self, action):
+        if self.road is None or self.vehicle is None:
+            raise RuntimeError("call reset() before step()")
+        a = np.clip(np.asarray(action, dtype=float).reshape(3), self.action_space.low, self.action_space.high)
+        self.vehicle.act([a[0], -a[1]])  # highway-env frame -> road frame (y left)
+        frames = int(self.config["simulation_frequency"] // self.config["policy_frequency"])
+        for frame in range(frames):
+            self.road.act()
+            self.road.step(1.0 / self.config["simulation_frequency"])
+            self.steps += 1
+            if frame < frames - 1:
+                self._automatic_rendering()
+        self.gaze = int(a[2] >= 0.5)  # the gaze action sets where the driver looks for the next observation
+        self.time += 1.0 / self.config["policy_frequency"]
+        obs = self._observe()
+        info = self._info(obs, a)
+        if self.render_mode == "human":
+            self.render()
+        return obs, self._reward(a), False, self._is_truncated(), info
+
+    def _reward(self, action) -> float:
+        """Progress at the speed limit is worth 1 per step; a step outside the lane costs 10."""
+        return float(self.vehicle.state[4] / self.config["speed_limit"] - 10.0 * any(self._crossed()))
+
+    def _is_terminated(self) -> bool:
+        return False
+
+    def _is_truncated(self) -> bool:
+        return bool(self.time >= self.config["duration"] - 1e-9)
+
+    def _info(self, obs, action=None) -> dict:
+        return {"speed": float(self.vehicle.speed), "gaze": int(self.gaze), "lane_exit": any(self._crossed())}

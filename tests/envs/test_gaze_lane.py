@@ -1,0 +1,41 @@
+import gymnasium
+import numpy as np
+import pytest
+
+import aif_traffic  # noqa: F401
+from aif_traffic.envs.gaze_lane import NULL
+
+
+def make(config=None, seed=0):
+    env = gymnasium.make("aif_traffic/GazeLane-v0", config=config or {}).unwrapped
+    obs, _ = env.reset(seed=seed)
+    return env, obs
+
+
+def test_the_gaze_action_masks_position_heading_and_steering():
+    env, obs = make()
+    assert obs[7] == 1.0 and np.all(obs[:4] != NULL)
+    obs, *_ = env.step(np.array([0.0, 0.0, 0.0]))  # look away
+    assert obs[7] == 0.0 and np.all(obs[:4] == NULL)
+    assert obs[4] == pytest.approx(10.0)  # speed is always observed
+    obs, *_ = env.step(np.array([0.0, 0.0, 1.0]))  # look back
+    assert obs[7] == 1.0 and obs[0] == pytest.approx(4.0, abs=0.01)
+
+
+def test_steering_noise_drifts_the_car_and_is_seeded():
+    def final_y(seed, noise):
+        env, _ = make({"steering_noise": noise}, seed)
+        for _ in range(20):
+            obs, *_ = env.step(np.array([0.0, 0.0, 1.0]))
+        return obs[1]
+
+    assert final_y(0, 0.0) == 0.0
+    assert final_y(0, 0.001) == final_y(0, 0.001) != final_y(1, 0.001)
+    assert abs(final_y(0, 0.05)) > abs(final_y(0, 0.001))
+
+
+def test_rumble_strips_report_the_side():
+    env, obs = make({"ego": {"x": 0.0, "y": 1.0, "speed": 10.0}})  # highway frame: 1 m to the right
+    for _ in range(10):
+        obs, *_ = env.step(np.array([0.0, 0.05, 0.0]))  # steer right (highway frame), eyes off road
+    assert obs[9] == 1.0 and obs[8] == 0.0  # crossed the right edge: felt although not seen

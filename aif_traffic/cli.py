@@ -76,8 +76,9 @@ def cmd_reproduce(args) -> int:
     from aif_traffic.reproduce import reproduce
 
     scen_dir = Path(args.scenarios)
+    parts = {"1": (1,), "2": (2,), "all": (1, 2)}[args.scenario]
     result = reproduce(scen_dir, Path(args.out), quick=args.quick, workers=args.workers or os.cpu_count() or 1,
-                       progress=None if args.quiet else _progress)
+                       progress=None if args.quiet else _progress, parts=parts, seeds=args.seeds)
     for f in result["figures"]:
         print(f)
     print(result["summary"])
@@ -152,8 +153,10 @@ def build_parser() -> argparse.ArgumentParser:
     add_set(q)
     q.set_defaults(func=cmd_epistemic_map)
 
-    q = sub.add_parser("reproduce", help="the paper's Scenario 1 simulations, figures and metrics")
-    q.add_argument("--quick", action="store_true", help="3 seeds per simulation instead of 10")
+    q = sub.add_parser("reproduce", help="the paper's simulations, figures and metric tables")
+    q.add_argument("--quick", action="store_true", help="3 seeds per simulation instead of 10, a 3 x 3 heatmap")
+    q.add_argument("--scenario", choices=["1", "2", "all"], default="all")
+    q.add_argument("--seeds", type=int, default=None, help="seeds per simulation (overrides --quick's 3)")
     q.add_argument("--out", default="out")
     q.add_argument("--scenarios", default=str(Path(__file__).resolve().parent.parent / "scenarios"))
     q.add_argument("--workers", type=int, default=None)

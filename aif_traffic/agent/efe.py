@@ -156,20 +156,18 @@ def kde_entropy(
 def gaussian_information(values: np.ndarray, weights: np.ndarray, noise: np.ndarray) -> np.ndarray:
     """Closed-form epistemic value of a noisy look at continuous states [nats].
 
-    The mutual information between states s ~ N(μ, Σ) (Σ the weighted covariance of the particles'
-    predicted observations) and o = s + ε, ε ~ N(0, diag(noise²)):
-    H[Q(o)] - H[P(o|s)] = ½ log det(I + Σ / noise²).  Exact when the predictive distribution is
-    Gaussian.  values: (G, P, d); weights: (P,); noise: (d,).  Returns (G,).
+    Per observed dimension d, the mutual information between a Gaussian state with the particles'
+    weighted variance σ_d² and an observation of it with noise ``noise_d``:
+    Σ_d ½ log(1 + σ_d² / noise_d²), i.e. predictive entropy minus ambiguity with the predictive
+    distribution taken as a product of Gaussian marginals (like the KDE's product kernel; the full
+    covariance would count the nearly collinear y and θ once).  A point mass is worth 0; a wide
+    cloud about Σ_d log(σ_d / noise_d).  values: (G, P, d); weights: (P,); noise: (d,).
+    Returns (G,).
     """
     z = values / noise
     dz = z - np.einsum("gpd,p->gd", z, weights)[:, None, :]
-    if z.shape[-1] == 2:  # the common case (y, θ): the 2 x 2 determinant by hand
-        a = (dz[..., 0] ** 2) @ weights
-        b = (dz[..., 0] * dz[..., 1]) @ weights
-        c = (dz[..., 1] ** 2) @ weights
-        return 0.5 * np.log((1.0 + a) * (1.0 + c) - b * b)
-    cov = np.einsum("gpd,gpe,p->gde", dz, dz, weights) + np.eye(values.shape[-1])
-    return 0.5 * np.linalg.slogdet(cov)[1]
+    var = np.einsum("gpd,p->gd", dz * dz, weights)
+    return 0.5 * np.log1p(var).sum(axis=-1)
 
 
 def loo_kde_information(values: np.ndarray, weights: np.ndarray, floor: np.ndarray,

@@ -21,7 +21,9 @@ from aif_traffic.agent import ActiveInferenceAgent
 from aif_traffic.models import agent_config, make_model
 from aif_traffic.scenario import load_scenario
 
-SCENARIOS = {"occlusion": "occlusion_1c.toml"}
+SCENARIOS = {"occlusion": "occlusion_1c.toml", "timesharing": "timesharing_vts.toml"}
+ESTIMATORS = {"occlusion": ("kde", "exact"), "timesharing": ("gaussian", "kde")}
+MAX_DECISIONS = {"occlusion": None, "timesharing": 60}  # 12 s of a time-sharing run: glances on and off
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
 
 
@@ -70,14 +72,14 @@ def run_bench(quick: bool = False) -> dict:
     for model, filename in SCENARIOS.items():
         path = scenarios_dir() / filename
         scenario = load_scenario(path)
-        result = time_decisions(scenario)
+        result = time_decisions(scenario, max_decisions=MAX_DECISIONS[model])
         result["scenario"] = scenario.name
         result["estimator"] = scenario.planner.epistemic
         variants = {}
-        for est in ("kde", "exact"):
+        for est in ESTIMATORS[model]:
             s = load_scenario(path, [f"planner.epistemic=\"{est}\""])
-            variants[est] = time_decisions(s)
-            if not quick:  # the pairwise reference over all planning particles: seconds per decision
+            variants[est] = time_decisions(s, max_decisions=MAX_DECISIONS[model])
+            if not quick and model == "occlusion":  # the pairwise reference over all planning particles
                 variants[f"{est}_unmerged"] = time_decisions(s, merge=False, max_decisions=2)
         result["variants"] = {k: {"median_ms": v["median_ms"], "p90_ms": v["p90_ms"],
                                   "rolled_out_particles": v["rolled_out_particles"]} for k, v in variants.items()}

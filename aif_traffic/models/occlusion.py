@@ -141,8 +141,9 @@ class OcclusionModel:
         for k, p in enumerate(probs):
             out[f"p_pedestrian_{k}"] = p
         out["p_pedestrian"] = max(probs) if probs else 0.0
-        m = weights @ particles[:, Y]
-        out["y_std"] = float(np.sqrt(max(weights @ (particles[:, Y] - m) ** 2, 0.0)))
+        y = particles[:, Y]
+        m = weights @ y if np.ptp(y) > 0.0 else y[0]  # identical particles: exactly 0, not 1e-17
+        out["y_std"] = float(np.sqrt(max(weights @ (y - m) ** 2, 0.0)))
         return out
 
     def to_action(self, action: np.ndarray) -> Action:

@@ -14,15 +14,14 @@ gaze, crossed_left, crossed_right]``.
 
 from __future__ import annotations
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from highway_env import utils
-from highway_env.envs.common.abstract import AbstractEnv
 from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
+from aif_traffic.envs.common import SensorEnv
 from aif_traffic.kinematics import step_bicycle
 
 NULL = -1000.0
@@ -55,16 +54,13 @@ class BicycleEgo(Vehicle):
         self.on_state_update()
 
 
-class GazeLaneEnv(AbstractEnv):
+class GazeLaneEnv(SensorEnv):
     """Scenario 2 world for highway-env."""
 
     @classmethod
     def default_config(cls) -> dict:
         config = super().default_config()
         utils.update_config(config, {
-            "simulation_frequency": 15,  # [Hz]
-            "policy_frequency": 5,  # [Hz]
-            "duration": 30.0,  # [s]
             "lane_width": 3.0,  # [m]
             "speed_limit": 10.0,  # [m/s]
             "steering_noise": 0.001,  # [rad/s]
@@ -113,38 +109,11 @@ class GazeLaneEnv(AbstractEnv):
             obs[list(MASKED)] = NULL
         return obs
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        gym.Env.reset(self, seed=seed)
-        if options and "config" in options:
-            self.configure(options["config"])
-        self.update_metadata()
-        self.time = 0.0
-        self.steps = 0
-        self.done = False
-        self._reset()
-        self.define_spaces()
-        obs = self._observe()
-        return obs, self._info(obs)
+    def _command(self, action: np.ndarray) -> None:
+        self.vehicle.act([action[0], -action[1]])  # highway-env frame -> road frame (y left)
 
-    def step(self, action):
-        if self.road is None or self.vehicle is None:
-            raise RuntimeError("call reset() before step()")
-        a = np.clip(np.asarray(action, dtype=float).reshape(3), self.action_space.low, self.action_space.high)
-        self.vehicle.act([a[0], -a[1]])  # highway-env frame -> road frame (y left)
-        frames = int(self.config["simulation_frequency"] // self.config["policy_frequency"])
-        for frame in range(frames):
-            self.road.act()
-            self.road.step(1.0 / self.config["simulation_frequency"])
-            self.steps += 1
-            if frame < frames - 1:
-                self._automatic_rendering()
-        self.gaze = int(a[2] >= 0.5)  # the gaze action sets where the driver looks for the next observation
-        self.time += 1.0 / self.config["policy_frequency"]
-        obs = self._observe()
-        info = self._info(obs, a)
-        if self.render_mode == "human":
-            self.render()
-        return obs, self._reward(a), False, self._is_truncated(), info
+    def _after_step(self, action: np.ndarray) -> None:
+        self.gaze = int(action[2] >= 0.5)  # where the driver looks for the next observation
 
     def _reward(self, action) -> float:
         """Progress at the speed limit is worth 1 per step; a step outside the lane costs 10."""
@@ -152,9 +121,6 @@ class GazeLaneEnv(AbstractEnv):
 
     def _is_terminated(self) -> bool:
         return False
-
-    def _is_truncated(self) -> bool:
-        return bool(self.time >= self.config["duration"] - 1e-9)
 
     def _info(self, obs, action=None) -> dict:
         return {"speed": float(self.vehicle.speed), "gaze": int(self.gaze), "lane_exit": any(self._crossed())}

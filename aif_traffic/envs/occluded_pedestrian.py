@@ -16,15 +16,14 @@ from __future__ import annotations
 
 import numpy as np
 from gymnasium import spaces
-import gymnasium as gym
 from highway_env import utils
-from highway_env.envs.common.abstract import AbstractEnv
 from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 from highway_env.vehicle.objects import Obstacle
 
 from aif_traffic import geometry
+from aif_traffic.envs.common import SensorEnv
 from aif_traffic.kinematics import step_point_mass
 
 NULL = -1000.0
@@ -100,15 +99,13 @@ class Pedestrian(Vehicle):
         self.on_state_update()
 
 
-class OccludedPedestrianEnv(AbstractEnv):
+class OccludedPedestrianEnv(SensorEnv):
     """Scenario 1 world for highway-env (frame: y to the right, as highway-env draws it)."""
 
     @classmethod
     def default_config(cls) -> dict:
         config = super().default_config()
         utils.update_config(config, {
-            "simulation_frequency": 15,  # [Hz]
-            "policy_frequency": 5,  # [Hz]
             "duration": 8.0,  # [s]
             "lane_width": 3.0,  # [m]
             "speed_limit": 10.0,  # [m/s]
@@ -171,6 +168,7 @@ class OccludedPedestrianEnv(AbstractEnv):
                 self.pedestrians.append(None)
         self._boxes = geometry.boxes_array(np.array(c["occluders"], dtype=float))
         self._sites = np.array([s[:2] for s in c["sites"]], dtype=float).reshape(-1, 2)
+        self._last_conflict = self._conflict_now()
 
     # -- the true world's sensor ----------------------------------------------------------------
     def _in_path(self, k: int) -> bool:
@@ -191,11 +189,11 @@ class OccludedPedestrianEnv(AbstractEnv):
     def _lane_exit(self) -> bool:
         return bool(abs(self.vehicle.position[1]) > self.config["lane_width"] / 2.0)
 
-    def _observe(self, conflict: bool) -> np.ndarray:
+    def _observe(self) -> np.ndarray:
         v = self.vehicle
         eye = v.position
         out = [v.position[0], v.position[1], v.velocity_xy[0], v.velocity_xy[1], v.accel_xy[0], v.accel_xy[1],
-               v.travel_heading, v.speed, float(conflict), float(self._lane_exit())]
+               v.travel_heading, v.speed, float(self._last_conflict), float(self._lane_exit())]
         site_visible = geometry.line_of_sight(eye, self._sites, self._boxes) if len(self._sites) else []
         for k, ped in enumerate(self.pedestrians):
             ped_visible = ped is not None and bool(geometry.line_of_sight(eye, ped.position, self._boxes))
@@ -213,50 +211,19 @@ class OccludedPedestrianEnv(AbstractEnv):
                 if ped is not None and self._in_path(k)]
         return float(min(gaps)) if gaps else None
 
-    # -- gymnasium ------------------------------------------------------------------------------
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        gym.Env.reset(self, seed=seed)
-        if options and "config" in options:
-            self.configure(options["config"])
-        self.update_metadata()
-        self.time = 0.0
-        self.steps = 0
-        self.done = False
-        self._reset()
-        self.define_spaces()
-        self._last_conflict = self._conflict_now()
-        obs = self._observe(self._last_conflict)
-        return obs, self._info(obs)
+    # -- stepping -------------------------------------------------------------------------------
+    def _command(self, action: np.ndarray) -> None:
+        self.vehicle.act(action)
+        self._last_conflict = False
 
-    def step(self, action):
-        if self.road is None or self.vehicle is None:
-            raise RuntimeError("call reset() before step()")
-        a = np.clip(np.asarray(action, dtype=float).reshape(2), self.action_space.low, self.action_space.high)
-        self.vehicle.act(a)
-        frames = int(self.config["simulation_frequency"] // self.config["policy_frequency"])
-        dt = 1.0 / self.config["simulation_frequency"]
+    def _before_frame(self) -> None:
         trigger = self.config["pedestrian"]["trigger_distance"]
-        conflict = False
-        for frame in range(frames):
-            for ped in self.pedestrians:
-                if ped is not None and not ped.walking and ped.position[0] - self.vehicle.position[0] <= trigger:
-                    ped.start()
-            self.road.act()
-            self.road.step(dt)
-            conflict |= self._conflict_now()
-            self.steps += 1
-            if frame < frames - 1:
-                self._automatic_rendering()
-        self.time += 1.0 / self.config["policy_frequency"]
-        self._last_conflict = conflict
-        obs = self._observe(conflict)
-        reward = self._reward(a)
-        terminated = self._is_terminated()
-        truncated = self._is_truncated()
-        info = self._info(obs, a)
-        if self.render_mode == "human":
-            self.render()
-        return obs, reward, terminated, truncated, info
+        for ped in self.pedestrians:
+            if ped is not None and not ped.walking and ped.position[0] - self.vehicle.position[0] <= trigger:
+                ped.start()
+
+    def _after_frame(self) -> None:
+        self._last_conflict |= self._conflict_now()  # any frame of the step
 
     def _reward(self, action) -> float:
         """Progress at the speed limit is worth 1 per step; a conflict costs 10."""
@@ -264,9 +231,6 @@ class OccludedPedestrianEnv(AbstractEnv):
 
     def _is_terminated(self) -> bool:
         return bool(self.vehicle.crashed)
-
-    def _is_truncated(self) -> bool:
-        return bool(self.time >= self.config["duration"] - 1e-9)
 
     def _info(self, obs, action=None) -> dict:
         return {"speed": float(self.vehicle.speed), "crashed": bool(self.vehicle.crashed),

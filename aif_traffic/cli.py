@@ -86,6 +86,33 @@ def cmd_reproduce(args) -> int:
     return 0
 
 
+def _batch_progress(done: int, failed: int, total: int, eta: float) -> None:
+    width = 30
+    filled = int(width * done / max(total, 1))
+    eta_text = "--" if eta != eta else f"{eta:5.0f} s"
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs, {failed} failed, ETA {eta_text}")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def cmd_batch(args) -> int:
+    from aif_traffic.batch import expand, parse_grid, parse_seeds, run_batch
+
+    if args.quiet:
+        logging.getLogger("aif_traffic").setLevel(logging.INFO)
+    seeds = parse_seeds(args.seeds)
+    specs = expand(args.scenarios, seeds, parse_grid(args.grid), args.out, backend=args.backend, overrides=args.set)
+    result = run_batch(specs, args.out, workers=args.workers or os.cpu_count() or 1, engine=args.engine,
+                       scheduler=args.scheduler, progress=None if args.quiet else _batch_progress)
+    failed = result.failed
+    print(f"{len(result.records)} runs, {len(failed)} failed: {result.runs_csv}")
+    for r in failed:
+        grid = " ".join(f"{k}={v}" for k, v in r.spec.grid)
+        print(f"  failed: {r.spec.name} seed {r.spec.seed} {grid}: {r.error}")
+    return 1 if failed else 0
+
+
 def cmd_validate(args) -> int:
     for path in args.scenarios:
         s = load_scenario(path, args.set)
@@ -162,6 +189,20 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--workers", type=int, default=None)
     q.add_argument("--quiet", action="store_true", help="no progress bar")
     q.set_defaults(func=cmd_reproduce)
+
+    q = sub.add_parser("batch", help="scenarios x seeds x grid values; resumes; local processes or Dask")
+    q.add_argument("scenarios", nargs="+")
+    q.add_argument("--seeds", default="0", help="0-9, 3 or 0,2,5")
+    q.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2",
+                   help="a scenario key and its values, e.g. --grid preferences.gaze_on_road=-5,-7,-10")
+    add_set(q)
+    q.add_argument("--backend", choices=["highway"], default=None)
+    q.add_argument("--workers", type=int, default=None, help="processes (default: CPU count)")
+    q.add_argument("--engine", choices=["local", "dask"], default="local")
+    q.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)")
+    q.add_argument("--out", default="out")
+    q.add_argument("--quiet", action="store_true", help="no progress bar (logs only)")
+    q.set_defaults(func=cmd_batch)
 
     q = sub.add_parser("validate", help="check scenario files without running them")
     q.add_argument("scenarios", nargs="+")

@@ -1,0 +1,369 @@
+"""Many runs that never lose one: scenarios × seeds × grid values on processes or a Dask cluster.
+
+Every run writes its CSV, then its JSON sidecar, each to a temporary name renamed into place; the
+sidecar (written last) carries a key of what was run and the CSV's SHA-256, so a rerun of the same
+batch skips exactly the runs that finished, removes partial files and redoes the rest.
+``DIR/runs.csv`` (one row per run) is rewritten atomically whenever a run ends.  The bytes of a
+run's CSV depend only on its scenario, backend, seed and grid values.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import logging
+import multiprocessing as mp
+import queue
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+from aif_traffic import io
+from aif_traffic.scenario import ScenarioError, load_scenario
+
+log = logging.getLogger(__name__)
+
+RUNS_FILE = "runs.csv"
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of a batch."""
+
+    scenario_file: str
+    seed: int
+    backend: str
+    grid: tuple[tuple[str, str], ...]  # (key, value text) in grid order
+    overrides: tuple[str, ...]  # --set assignments applied before the grid's
+    name: str  # the scenario's name
+    csv: str  # output path
+
+    @property
+    def assignments(self) -> list[str]:
+        return list(self.overrides) + [f"{k}={v}" for k, v in self.grid]
+
+    def key(self) -> str:
+        """What determines the run's bytes: the scenario file's content, overrides, grid, seed, backend."""
+        text = Path(self.scenario_file).read_bytes()
+        blob = json.dumps([hashlib.sha256(text).hexdigest(), self.assignments, self.seed, self.backend])
+        return hashlib.sha256(blob.encode()).hexdigest()
+
+
+@dataclass
+class RunRecord:
+    """What became of one run (a row of runs.csv)."""
+
+    spec: RunSpec
+    status: str  # ok | failed | skipped (finished by an earlier batch)
+    error: str = ""
+    metrics: dict[str, Any] = field(default_factory=dict)
+    seconds: float = 0.0
+
+
+# -- parsing the command line ------------------------------------------------------------------
+def parse_seeds(text: str) -> list[int]:
+    """``0-9``, ``3``, ``0,2,5`` or ``0-3,8``."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        part = part.strip()
+        try:
+            if "-" in part:
+                lo, hi = (int(p) for p in part.split("-", 1))
+                if hi < lo:
+                    raise ValueError
+                seeds += range(lo, hi + 1)
+            else:
+                seeds.append(int(part))
+        except ValueError:
+            raise ScenarioError("--seeds", "", "seeds such as 0-9, 3 or 0,2,5", text) from None
+    if any(s < 0 for s in seeds):
+        raise ScenarioError("--seeds", "", "non-negative seeds", text)
+    return list(dict.fromkeys(seeds))
+
+
+def split_values(text: str) -> list[str]:
+    """Split ``V1,V2,...`` on the commas that are not inside brackets, braces or quotes."""
+    out, depth, quote, cur = [], 0, "", ""
+    for ch in text:
+        if quote:
+            quote = "" if ch == quote else quote
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            out.append(cur.strip())
+            cur = ""
+            continue
+        cur += ch
+    out.append(cur.strip())
+    return [v for v in out if v]
+
+
+def parse_grid(items: Sequence[str]) -> list[tuple[str, list[str]]]:
+    """``KEY=V1,V2`` items -> [(key, [values])]."""
+    grid = []
+    for item in items:
+        if "=" not in item:
+            raise ScenarioError("--grid", item, "KEY=V1,V2,...")
+        key, values = item.split("=", 1)
+        vals = split_values(values)
+        if not vals:
+            raise ScenarioError("--grid", key.strip(), "at least one value")
+        grid.append((key.strip(), vals))
+    return grid
+
+
+def grid_value(text: str) -> Any:
+    """A grid value as the scenario sees it (TOML), for runs.csv and folder names."""
+    from aif_traffic.scenario import parse_value
+
+    return parse_value(text)
+
+
+def _slug(grid: tuple[tuple[str, str], ...]) -> str:
+    text = ",".join(f"{k}={grid_value(v)}" for k, v in grid)
+    return "".join(c if c.isalnum() or c in "=,.-_+" else "_" for c in text)
+
+
+def expand(scenario_files: Sequence[str], seeds: Sequence[int], grid: Sequence[tuple[str, list[str]]],
+           out_dir: str | Path, backend: str | None = None, overrides: Sequence[str] = ()) -> list[RunSpec]:
+    """The cross product of scenarios, grid values and seeds, each validated before anything runs.
+
+    Outputs: ``DIR/<scenario>/<backend>/seed<k>.csv``, or ``DIR/<scenario>/<backend>/<grid>/seed<k>.csv``
+    when there is a grid.  Raises :class:`ScenarioError` for the first combination that does not validate.
+    """
+    specs = []
+    out_dir = Path(out_dir)
+    combos = list(itertools.product(*[[(k, v) for v in vals] for k, vals in grid])) or [()]
+    for path in scenario_files:
+        for combo in combos:
+            assignments = list(overrides) + [f"{k}={v}" for k, v in combo]
+            scenario = load_scenario(path, assignments)
+            be = backend or scenario.world.backend
+            folder = out_dir / scenario.name / be
+            if combo:
+                folder = folder / _slug(tuple(combo))
+            for seed in seeds:
+                specs.append(RunSpec(str(path), seed, be, tuple(combo), tuple(overrides), scenario.name,
+                                     str(folder / f"seed{seed}.csv")))
+    csvs = [s.csv for s in specs]
+    if len(set(csvs)) != len(csvs):
+        dup = next(c for c in csvs if csvs.count(c) > 1)
+        raise ScenarioError("batch", "", "scenarios with distinct names (two runs would write the same file)", dup)
+    return specs
+
+
+# -- one run -------------------------------------------------------------------------------------
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def finished(spec: RunSpec) -> dict | None:
+    """The sidecar of a run that completed with this spec (key and CSV checksum match), else None."""
+    csv = Path(spec.csv)
+    side = csv.with_suffix(".json")
+    if not (csv.is_file() and side.is_file()):
+        return None
+    try:
+        data = json.loads(side.read_text())
+        if data.get("batch", {}).get("key") == spec.key() and data["batch"].get("csv_sha256") == _sha256(csv):
+            return data
+    except (ValueError, KeyError, OSError):
+        pass
+    return None
+
+
+def execute(spec: RunSpec) -> RunRecord:
+    """Run one spec and write its CSV and sidecar (atomically, sidecar last).  Never raises: a
+    failure is returned as a record with the error message."""
+    from aif_traffic.runner import run_scenario
+
+    start = time.perf_counter()
+    try:
+        scenario = load_scenario(spec.scenario_file, spec.assignments)
+        traj = run_scenario(scenario, seed=spec.seed, backend=spec.backend)
+        csv = Path(spec.csv)
+        io.atomic_write_text(csv, traj.csv_text())
+        side = traj.sidecar()
+        side["batch"] = {"key": spec.key(), "csv_sha256": _sha256(csv), "grid": dict(spec.grid),
+                         "overrides": list(spec.overrides)}
+        io.write_json(csv.with_suffix(".json"), side)
+        return RunRecord(spec, "ok", metrics=traj.metrics, seconds=time.perf_counter() - start)
+    except Exception as err:  # noqa: BLE001 - a failed run is data, not a crash of the batch
+        log.debug("run %s failed:\n%s", spec.csv, traceback.format_exc())
+        return RunRecord(spec, "failed", error=f"{type(err).__name__}: {err}".replace("\n", " "),
+                         seconds=time.perf_counter() - start)
+
+
+def remove_partials(out_dir: Path) -> int:
+    """Delete temporary files left by runs that were killed while writing."""
+    n = 0
+    for part in out_dir.rglob("*.part"):
+        part.unlink(missing_ok=True)
+        n += 1
+    return n
+
+
+# -- engines ---------------------------------------------------------------------------------------
+def _child(fn: Callable[[RunSpec], RunRecord], spec: RunSpec, results) -> None:
+    results.put((spec.csv, fn(spec)))
+
+
+def run_local(specs: Sequence[RunSpec], workers: int, on_done: Callable[[RunRecord], None],
+              fn: Callable[[RunSpec], RunRecord] = execute) -> None:
+    """One process per run, at most ``workers`` at a time (libsumo allows one simulation per
+    process).  A process that dies without a result is recorded as failed with its exit code."""
+    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
+    results = ctx.Queue()
+    pending = list(specs)
+    running: dict[str, tuple[Any, RunSpec]] = {}
+    while pending or running:
+        while pending and len(running) < max(1, workers):
+            spec = pending.pop(0)
+            proc = ctx.Process(target=_child, args=(fn, spec, results), daemon=True)
+            proc.start()
+            running[spec.csv] = (proc, spec)
+        try:
+            csv, record = results.get(timeout=0.2)
+            proc, _ = running.pop(csv)
+            proc.join()
+            on_done(record)
+        except queue.Empty:
+            for csv, (proc, spec) in list(running.items()):
+                if not proc.is_alive() and proc.exitcode is not None:
+                    try:  # the result may have arrived just as the process ended
+                        got, record = results.get(timeout=0.5)
+                        running.pop(got)[0].join()
+                        on_done(record)
+                        continue
+                    except queue.Empty:
+                        pass
+                    running.pop(csv)
+                    on_done(RunRecord(spec, "failed", error=f"worker process died (exit code {proc.exitcode})"))
+
+
+def run_dask(specs: Sequence[RunSpec], workers: int, on_done: Callable[[RunRecord], None],
+             scheduler: str | None = None, fn: Callable[[RunSpec], RunRecord] = execute) -> None:
+    """``client.map`` over a Dask cluster (``scheduler`` address), or a LocalCluster of ``workers``
+    single-threaded processes.  Workers must see the same file system as this process."""
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        futures = client.map(fn, list(specs), pure=False)
+        spec_of = {f.key: s for f, s in zip(futures, specs)}
+        for future in as_completed(futures):
+            try:
+                on_done(future.result())
+            except Exception as err:  # noqa: BLE001 - e.g. KilledWorker
+                on_done(RunRecord(spec_of[future.key], "failed", error=f"{type(err).__name__}: {err}"))
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# -- the batch ----------------------------------------------------------------------------------
+@dataclass
+class BatchResult:
+    records: list[RunRecord]
+    runs_csv: Path
+
+    @property
+    def failed(self) -> list[RunRecord]:
+        return [r for r in self.records if r.status == "failed"]
+
+
+def write_runs(path: Path, specs: Sequence[RunSpec], records: dict[str, RunRecord], grid_keys: Sequence[str]) -> None:
+    """runs.csv: one row per run in batch order (runs not yet ended have status 'pending')."""
+    metric_keys: list[str] = []
+    for r in records.values():
+        metric_keys += [k for k in r.metrics if k not in metric_keys]
+    columns = ["scenario", "backend", "seed"] + list(grid_keys) + ["status", "error"] + metric_keys + ["csv", "json"]
+    rows = []
+    for spec in specs:
+        rec = records.get(spec.csv)
+        row: dict[str, Any] = {"scenario": spec.name, "backend": spec.backend, "seed": spec.seed,
+                               "status": rec.status if rec else "pending", "error": rec.error if rec else "",
+                               "csv": spec.csv, "json": str(Path(spec.csv).with_suffix(".json"))}
+        row.update({k: grid_value(v) for k, v in spec.grid})
+        if rec:
+            row.update(rec.metrics)
+        rows.append(row)
+    io.atomic_write_text(path, io.csv_text(columns, ({k: _cell(v) for k, v in r.items()} for r in rows)))
+
+
+def _cell(v: Any) -> Any:
+    if isinstance(v, str):
+        return '"' + v.replace('"', '""') + '"' if any(c in v for c in ',"\n') else v
+    return v
+
+
+def run_batch(specs: Sequence[RunSpec], out_dir: str | Path, workers: int = 1, engine: str = "local",
+              scheduler: str | None = None, progress: Callable[[int, int, int, float], None] | None = None,
+              fn: Callable[[RunSpec], RunRecord] = execute) -> BatchResult:
+    """Run (or resume) a batch; returns every run's record.  ``progress(done, failed, total, eta_s)``."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    removed = remove_partials(out_dir)
+    if removed:
+        log.info("removed %d partial files", removed)
+    grid_keys = list(dict.fromkeys(k for s in specs for k, _ in s.grid))
+    records: dict[str, RunRecord] = {}
+    todo = []
+    for spec in specs:
+        side = finished(spec)
+        if side is not None:
+            records[spec.csv] = RunRecord(spec, "ok", metrics=side.get("metrics", {}))
+        else:
+            todo.append(spec)
+    runs_csv = out_dir / RUNS_FILE
+    write_runs(runs_csv, specs, records, grid_keys)
+    log.info("%d runs, %d already finished, %d to run", len(specs), len(specs) - len(todo), len(todo))
+    start, done_now = time.perf_counter(), 0
+
+    def on_done(record: RunRecord) -> None:
+        nonlocal done_now
+        records[record.spec.csv] = record
+        done_now += 1
+        write_runs(runs_csv, specs, records, grid_keys)
+        if record.status == "failed":
+            log.info("run failed: %s seed %d %s: %s", record.spec.name, record.spec.seed, dict(record.spec.grid),
+                        record.error)
+        if progress:
+            rate = (time.perf_counter() - start) / done_now
+            n_failed = sum(r.status == "failed" for r in records.values())
+            progress(len(records), n_failed, len(specs), rate * (len(todo) - done_now))
+
+    if progress:
+        progress(len(records), 0, len(specs), float("nan"))
+    if todo:
+        if engine == "dask":
+            run_dask(todo, workers, on_done, scheduler, fn)
+        elif engine == "local":
+            run_local(todo, workers, on_done, fn)
+        else:
+            raise ScenarioError("--engine", "", "local or dask", engine)
+    return BatchResult([records[s.csv] for s in specs], runs_csv)
+
+
+def load_runs(out_dir: str | Path) -> tuple[list[str], list[dict[str, str]]]:
+    """runs.csv back as columns and rows of strings (pandas: ``pd.read_csv(DIR / "runs.csv")``)."""
+    import csv as csv_module
+
+    with open(Path(out_dir) / RUNS_FILE, newline="") as f:
+        reader = csv_module.DictReader(f)
+        return list(reader.fieldnames or []), list(reader)
+

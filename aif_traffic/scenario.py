@@ -33,8 +33,8 @@ class ScenarioError(ValueError):
     def __init__(self, source: str, key: str, expected: str, got: Any = dataclasses.MISSING, found: str = ""):
         self.source, self.key, self.expected = source, key, expected
         got_text = f", found {found}" if found else ("" if got is dataclasses.MISSING else f", got {got!r}")
-        where = f"{key}: " if key else ""
-        super().__init__(f"{source}: {where}expected {expected}{got_text}")
+        where = f"{key if key.isprintable() else repr(key)}: " if key else ""
+        super().__init__(f"{source}: {where}expected {expected}{got_text}".replace("\n", " "))  # always one line
 
 
 def spec(default: Any = dataclasses.MISSING, *, lo: float | None = None, hi: float | None = None,

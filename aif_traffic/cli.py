@@ -121,6 +121,18 @@ def cmd_validate(args) -> int:
     return 0
 
 
+def cmd_schema(args) -> int:
+    from aif_traffic import io
+    from aif_traffic.schema import json_schema
+
+    text = json.dumps(json_schema(), indent=2) + "\n"
+    if args.out:
+        print(io.atomic_write_text(args.out, text))
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def cmd_bench(args) -> int:
     env = dict(os.environ)
     from aif_traffic.bench import THREAD_VARS
@@ -208,6 +220,10 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("scenarios", nargs="+")
     add_set(q)
     q.set_defaults(func=cmd_validate)
+
+    q = sub.add_parser("schema", help="the scenario format as a JSON Schema (for editors)")
+    q.add_argument("--out", default=None)
+    q.set_defaults(func=cmd_schema)
 
     q = sub.add_parser("bench", help="decision latency at the default sizes (one thread)")
     q.add_argument("--json", action="store_true")

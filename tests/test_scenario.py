@@ -82,3 +82,28 @@ def test_cli_exits_2_with_one_line_and_no_traceback(tmp_path, scenarios_dir, com
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in proc.stderr
     assert str(path) in lines[0] and "world.occluders[0].length" in lines[0] and "expected a number > 0.0" in lines[0]
+
+
+def test_committed_json_schema_is_generated_from_the_dataclasses(scenarios_dir):
+    import json
+    import tomllib
+
+    from aif_traffic.schema import json_schema
+
+    committed = json.loads((ROOT / "docs" / "scenario.schema.json").read_text())
+    assert committed == json_schema()  # regenerate with: aif-traffic schema --out docs/scenario.schema.json
+
+    def check(node, schema, where):
+        if isinstance(node, dict):
+            assert schema["type"] == "object", where
+            for k, v in node.items():
+                assert k in schema["properties"], f"{where}.{k}"
+                check(v, schema["properties"][k], f"{where}.{k}")
+        elif isinstance(node, list) and schema.get("type") == "array":
+            for i, v in enumerate(node):
+                check(v, schema["items"], f"{where}[{i}]")
+
+    for f in sorted(scenarios_dir.rglob("*.toml")):
+        check(tomllib.loads(f.read_text()), committed, f.name)
+    assert committed["properties"]["belief"]["properties"]["p_pedestrian"]["maximum"] == 1.0
+    assert committed["required"] == ["name", "model", "duration"]

@@ -85,3 +85,29 @@ def test_same_scenario_and_seed_give_the_same_bytes(scenarios_dir, runs):
     again = run_scenario(load_scenario(scenarios_dir / "occlusion_1c.toml"), seed=2)
     assert again.csv_text() == runs("occlusion_1c.toml", 2).csv_text()
     assert again.csv_text() != runs("occlusion_1c.toml", 3).csv_text()
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_junction_corner_driver_edges_left_to_see_round_the_corner(runs, seed):
+    """An angled occluder (a building corner at 45 degrees): moving left opens the view sooner."""
+    free = runs("layouts/junction_corner.toml", seed).metrics
+    straight = runs("layouts/junction_corner.toml", seed, ("ego.lateral=false",)).metrics
+    assert free["max_left"] >= 0.3 and free["max_right"] <= 0.15
+    assert free["resolve_time"] <= straight["resolve_time"] - 0.2
+    assert straight["min_speed"] < 8.0 and not free["collision"] and not straight["collision"]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_truck_and_van_driver_slows_for_the_site_hidden_longest(runs, seed):
+    """Straight only: the site past the van stays hidden longer (until x = 37 m) than the one past the
+    truck (x = 28 m); the driver keeps speed up to the first and slows while the second is hidden.
+    With lateral movement it moves left, towards the side that opens both views."""
+    traj = runs("layouts/truck_and_van.toml", seed, ("ego.lateral=false",))
+    m = traj.metrics
+    t, v = traj.column("t"), traj.column("speed")
+    assert m["resolve_time_1"] > m["resolve_time_0"]
+    slow_first = v[t < m["resolve_time_0"]].min()
+    slow_second = v[(t >= m["resolve_time_0"]) & (t < m["resolve_time_1"])].min()
+    assert slow_second < slow_first - 1.5 and slow_second < 8.0
+    free = runs("layouts/truck_and_van.toml", seed).metrics
+    assert free["max_left"] >= 0.3 and free["resolve_time"] < m["resolve_time"]

@@ -174,7 +174,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     q = sub.add_parser("run", help="run one scenario → trajectory CSV + JSON sidecar")
     q.add_argument("scenario")
-    q.add_argument("--backend", choices=["highway"], default=None)
+    q.add_argument("--backend", choices=["highway", "sumo"], default=None)
     q.add_argument("--seed", type=int, default=None)
     add_set(q)
     q.add_argument("--out", default="out")
@@ -208,7 +208,7 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2",
                    help="a scenario key and its values, e.g. --grid preferences.gaze_on_road=-5,-7,-10")
     add_set(q)
-    q.add_argument("--backend", choices=["highway"], default=None)
+    q.add_argument("--backend", choices=["highway", "sumo"], default=None)
     q.add_argument("--workers", type=int, default=None, help="processes (default: CPU count)")
     q.add_argument("--engine", choices=["local", "dask"], default="local")
     q.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)")

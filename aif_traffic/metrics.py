@@ -24,8 +24,8 @@ def occlusion_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     out = {
         "resolve_time": _first_time(t, col("ped_observed") > 0.5),
         "min_speed": float(np.min(col("speed"))),
-        "max_left": float(np.max(col("y"))),
-        "max_right": float(np.max(-col("y"))),
+        "max_left": float(np.max(col("y"))) + 0.0,
+        "max_right": float(np.max(-col("y"))) + 0.0,
         "conflict": bool(np.any(col("conflict") > 0.5)),
         "lane_exit": bool(np.any(col("lane_exit") > 0.5)),
         "collision": bool(np.any(col("collision") > 0.5)),

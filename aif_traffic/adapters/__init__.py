@@ -12,7 +12,13 @@ def _highway(scenario: Scenario) -> World:
     return HighwayWorld(scenario)
 
 
-BACKENDS = {"highway": _highway}
+def _sumo(scenario: Scenario) -> World:
+    from aif_traffic.adapters.sumo import SumoWorld
+
+    return SumoWorld(scenario)
+
+
+BACKENDS = {"highway": _highway, "sumo": _sumo}
 
 
 def make_world(scenario: Scenario, backend: str | None = None) -> World:

@@ -25,6 +25,7 @@ class CEMConfig:
     iterations: int = 5  # K
     include_mean: bool = True  # evaluate the current mean as one of the M plans (iCEM)
     keep_elites: bool = True  # previous iteration's elites compete again (iCEM elite reuse)
+    cold_fraction: float = 0.25  # share of the first iteration's plans drawn around zero, not the warm start
 
     @property
     def n_elites(self) -> int:
@@ -88,8 +89,13 @@ class CEMPlanner:
         probs = self._probs.copy()
         n_e = self.config.n_elites
         elite, elite_g = None, None
-        for _ in range(self.config.iterations):
+        for it in range(self.config.iterations):
             plans = self._sample(mean, std, probs, rng)
+            n_cold = int(round(self.config.cold_fraction * self.config.plans)) if it == 0 else 0
+            if n_cold:  # a warm start can lock the search into a stale plan (braking at a standstill)
+                zero = np.clip(np.zeros_like(mean), self._low[self._cont], self._high[self._cont])
+                cold = self._sample(zero, np.broadcast_to(self._init_std[self._cont], mean.shape), self._initial_probs(), rng)
+                plans[-n_cold:] = cold[:n_cold]
             if self.config.include_mean:
                 plans[0, :, self._cont] = mean.T
                 plans[0, :, self._disc] = probs.argmax(axis=-1).T

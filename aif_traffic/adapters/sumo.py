@@ -1,0 +1,252 @@
+"""SUMO backend through libsumo: one simulation per process, the ego driven every 0.2 s step.
+
+The ego's true dynamics are integrated here with :mod:`aif_traffic.kinematics` (the same process
+as on highway-env) and imposed on SUMO with ``moveToXY(..., keepRoute=2)`` and ``setSpeed``, so
+that SUMO's other road users see it and react to it.  The world's sensor reads the occluders back
+from the simulation every step (stopped and parked vehicles as oriented boxes from their position,
+angle, length and width) and the pedestrians from its persons, and applies the same line-of-sight
+geometry as the highway backend.
+
+Frames: SUMO x is the road's x; SUMO y is the road's y plus ``lane_offset`` (the ego lane's centre
+in the network, read from the net).  SUMO positions are of the front bumper and its angle is
+degrees clockwise from north: angle = 90 - degrees(heading).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from aif_traffic import geometry
+from aif_traffic.kinematics import step_point_mass
+from aif_traffic.records import Action, Observation
+from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
+
+EGO = "ego"
+NAN = float("nan")
+ROOT = Path(__file__).resolve().parent.parent.parent
+
+
+class SumoBusyError(RuntimeError):
+    """libsumo runs one simulation per process: a second concurrent start is refused."""
+
+
+class SumoWorld:
+    """A Scenario 1 world on SUMO (``sumo_nets/occlusion`` by default)."""
+
+    backend = "sumo"
+    dt = DT
+    _running: "SumoWorld | None" = None  # libsumo's one simulation per process
+
+    def __init__(self, scenario: Scenario):
+        if scenario.model != "occlusion":
+            raise ScenarioError(scenario.source, "model", "'occlusion' on the sumo backend (time sharing runs on "
+                                "highway-env)", scenario.model)
+        self.scenario = scenario
+        self.config = self._config_path(scenario)
+        net = self.config.with_name(self.config.stem + ".net.xml")
+        if not net.is_file():
+            raise ScenarioError(str(self.config), "net-file", f"the network {net} next to the configuration")
+        self.net_file = net
+        self.lane_offset = self._lane_offset(net)
+        self.half_width = scenario.world.lane_width / 2.0
+        self.sites = np.array([[s.x, s.y] for s in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
+        self.present = [s.present for s in scenario.world.pedestrian_sites]
+        self.t = 0.0
+        self._started = False
+
+    # -- files ----------------------------------------------------------------------------------
+    @staticmethod
+    def _config_path(scenario: Scenario) -> Path:
+        name = scenario.world.sumo_config or "sumo_nets/occlusion/occlusion.sumocfg"
+        path = Path(name)
+        for base in (Path(scenario.source).parent, Path.cwd(), ROOT):
+            if (base / path).is_file():
+                return (base / path).resolve()
+        raise ScenarioError(scenario.source, "world.sumo_config", "an existing .sumocfg file", name)
+
+    @staticmethod
+    def _lane_offset(net: Path) -> float:
+        """SUMO y of the ego lane's centre: the leftmost lane of the first edge of route 'east'."""
+        import sumolib
+
+        try:
+            edge = sumolib.net.readNet(str(net)).getEdge("wc")
+        except Exception as err:  # noqa: BLE001 - sumolib raises many kinds on a broken file
+            raise ScenarioError(str(net), "", f"a readable SUMO network with an edge 'wc' ({err})") from None
+        lane = edge.getLanes()[-1]
+        return float(np.mean([p[1] for p in lane.getShape()]))
+
+    # -- life cycle -----------------------------------------------------------------------------
+    def reset(self, seed: int) -> Observation:
+        import libsumo as traci
+
+        if SumoWorld._running is not None and SumoWorld._running is not self:
+            raise SumoBusyError("libsumo already runs a simulation in this process; close that world first "
+                                "(batches run one process per run)")
+        if self._started:
+            traci.close()
+        try:
+            traci.start(["sumo", "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
+                         "--collision.check-junctions", "true", "--seed", str(seed), "--no-step-log", "true",
+                         "--no-warnings", "true", "--begin", "0"])
+        except Exception as err:  # noqa: BLE001 - libsumo raises TraCIException or FatalTraCIError
+            raise ScenarioError(str(self.config), "", f"a configuration SUMO can load ({err})") from None
+        SumoWorld._running, self._started = self, True
+        self.traci = traci
+        self._occluders = []
+        for k, o in enumerate(self.scenario.world.occluders):
+            vid, tid = f"occluder{k}", f"occluder{k}_type"
+            traci.vehicletype.copy("parked", tid)
+            traci.vehicletype.setLength(tid, o.length)
+            traci.vehicletype.setWidth(tid, o.width)
+            traci.vehicle.add(vid, "east", typeID=tid, depart="now", departSpeed="0")
+            self._occluders.append((vid, o))
+        ego = self.scenario.ego
+        traci.vehicle.add(EGO, "east", typeID="ego", depart="now", departSpeed=str(ego.speed))
+        self.state = {"x": ego.x, "y": ego.y, "vx": ego.speed, "vy": 0.0, "ax": 0.0, "ay": 0.0}
+        self.peds: dict[int, str] = {}
+        self._ped_last: dict[int, np.ndarray] = {}
+        self._collided = False
+        self._conflict = False
+        self._place()
+        traci.simulation.step()
+        # the scene is the scenario's: the route file's own parked vehicles (shown by sumo-gui) go
+        self._removed = {v for v in traci.vehicle.getIDList() if traci.vehicle.getTypeID(v) == "parked"}
+        for veh in self._removed:
+            traci.vehicle.remove(veh)
+        traci.vehicle.setSpeedMode(EGO, 0)
+        traci.vehicle.setLaneChangeMode(EGO, 0)
+        self.t = 0.0
+        return self._observe()
+
+    def _to_sumo(self, x: float, y: float) -> tuple[float, float]:
+        return x, y + self.lane_offset
+
+    def _place(self) -> None:
+        """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
+        tr = self.traci
+        s = self.state
+        fx, fy = self._to_sumo(s["x"] + EGO_LENGTH / 2.0, s["y"])  # body aligned with the road
+        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0, keepRoute=2)
+        tr.vehicle.setSpeed(EGO, max(math.hypot(s["vx"], s["vy"]), 0.0))
+        for vid, o in self._occluders:
+            fx, fy = self._to_sumo(o.x + o.length / 2.0 * math.cos(o.heading), o.y + o.length / 2.0 * math.sin(o.heading))
+            tr.vehicle.moveToXY(vid, "", 0, fx, fy, 90.0 - math.degrees(o.heading), keepRoute=2)
+            tr.vehicle.setSpeed(vid, 0.0)
+
+    def step(self, action: Action) -> Observation:
+        tr = self.traci
+        s = self.state
+        x, vx, ax, y, vy, ay = step_point_mass(s["x"], s["vx"], s["y"], s["vy"], action.acceleration,
+                                               action.lateral_acceleration, DT)
+        if self._collided:
+            vx = vy = ax = ay = 0.0
+            x, y = s["x"], s["y"]
+        self.state = {"x": float(x), "y": float(y), "vx": float(vx), "vy": float(vy), "ax": float(ax), "ay": float(ay)}
+        self._trigger_pedestrians()
+        self._place()
+        try:
+            tr.simulation.step()
+        except Exception as err:  # noqa: BLE001
+            raise RuntimeError(f"SUMO failed at t = {self.t + DT:.1f} s: {err}") from None
+        self._collided |= any(c.collider == EGO or c.victim == EGO for c in tr.simulation.getCollisions())
+        self.t = round(self.t + DT, 10)
+        return self._observe()
+
+    def _trigger_pedestrians(self) -> None:
+        """A present pedestrian steps out on the crossing when the ego comes within trigger distance."""
+        tr = self.traci
+        trigger = self.scenario.world.pedestrian.trigger_distance
+        for k, present in enumerate(self.present):
+            if present and k not in self.peds and self.sites[k, 0] - self.state["x"] <= trigger:
+                pid = f"ped{k}"
+                side_from, side_to = ("wc", "cw") if self.sites[k, 1] < 0 else ("cw", "wc")
+                lane_len = tr.lane.getLength(f"{side_from}_0")
+                pos = lane_len - 0.5 if side_from == "wc" else 0.5
+                tr.person.add(pid, side_from, pos, depart=-3, typeID="walker")  # -3: now
+                # across the crossing to the far sidewalk, where it stays (see pedestrian_positions)
+                arrive = 3.0 if side_to == "cw" else tr.lane.getLength(f"{side_to}_0") - 3.0
+                tr.person.appendWalkingStage(pid, [side_from, side_to], arrivalPos=arrive)
+                self.peds[k] = pid
+
+    # -- the world's sensor ---------------------------------------------------------------------
+    def occluder_boxes(self) -> np.ndarray:
+        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5)."""
+        tr = self.traci
+        rows = []
+        for vid in tr.vehicle.getIDList():
+            if vid == EGO or vid in self._removed or tr.vehicle.getSpeed(vid) > 0.1:
+                continue
+            fx, fy = tr.vehicle.getPosition(vid)
+            heading = math.radians(90.0 - tr.vehicle.getAngle(vid))
+            length, width = tr.vehicle.getLength(vid), tr.vehicle.getWidth(vid)
+            cx, cy = fx - length / 2.0 * math.cos(heading), fy - length / 2.0 * math.sin(heading)
+            rows.append([cx, cy - self.lane_offset, length, width, heading])
+        return np.array(rows, dtype=float).reshape(-1, 5)
+
+    def pedestrian_positions(self) -> dict[int, np.ndarray]:
+        """Road-frame positions of the pedestrians that have stepped out.  SUMO removes a person
+        when it arrives; it then stays where it arrived (on the far sidewalk)."""
+        tr = self.traci
+        alive = set(tr.person.getIDList())
+        for k, pid in self.peds.items():
+            if pid in alive:
+                px, py = tr.person.getPosition(pid)
+                self._ped_last[k] = np.array([px, py - self.lane_offset])
+        return dict(self._ped_last)
+
+    def _in_path(self, k: int, pos: np.ndarray) -> bool:
+        return not bool(geometry.pedestrian_cleared(self.sites[k, 1], pos[1], self.half_width,
+                                                    self.scenario.world.pedestrian.clear_margin))
+
+    def _observe(self) -> Observation:
+        s = self.state
+        eye = np.array([s["x"], s["y"]])
+        boxes = self.occluder_boxes()
+        peds = self.pedestrian_positions()
+        d = self.scenario.preferences.safe_distance
+        self._conflict = any(self._in_path(k, p) and abs(s["x"] - p[0]) < d for k, p in peds.items())
+        site_visible = geometry.line_of_sight(eye, self.sites, boxes) if len(self.sites) else np.zeros(0, bool)
+        observed, present, position = [], [], []
+        for k in range(len(self.sites)):
+            p = peds.get(k)
+            ped_visible = p is not None and bool(geometry.line_of_sight(eye, p, boxes))
+            observed.append(bool(site_visible[k]) or ped_visible)
+            present.append(ped_visible)
+            position.append(p if ped_visible else [NAN, NAN])
+        speed = math.hypot(s["vx"], s["vy"])
+        return Observation(
+            t=self.t, x=s["x"], y=s["y"] + 0.0, heading=math.atan2(s["vy"], s["vx"]) + 0.0 if speed > 1e-9 else 0.0,
+            speed=speed, vx=s["vx"], vy=s["vy"] + 0.0, ax=s["ax"], ay=s["ay"] + 0.0,
+            ped_observed=np.array(observed, dtype=bool), ped_present=np.array(present, dtype=bool),
+            ped_position=np.array(position, dtype=float).reshape(-1, 2), conflict=self._conflict,
+            lane_exit=abs(s["y"]) > self.half_width, crossed_left=s["y"] > self.half_width,
+            crossed_right=s["y"] < -self.half_width,
+        )
+
+    def ground_truth(self) -> dict[str, Any]:
+        s = self.state
+        peds = self.pedestrian_positions()
+        gaps = [abs(p[0] - s["x"]) for k, p in peds.items() if self._in_path(k, p)]
+        speed = math.hypot(s["vx"], s["vy"])
+        return {"x": s["x"], "y": s["y"] + 0.0, "heading": math.atan2(s["vy"], s["vx"]) + 0.0 if speed > 1e-9 else 0.0,
+                "speed": speed, "vx": s["vx"], "vy": s["vy"] + 0.0, "ax": s["ax"], "ay": s["ay"] + 0.0,
+                "steering": NAN, "steering_rate": NAN, "gaze": 1, "conflict": self._conflict,
+                "lane_exit": abs(s["y"]) > self.half_width, "ped_gap": min(gaps) if gaps else NAN,
+                "collision": self._collided}
+
+    def version(self) -> str:
+        import importlib.metadata
+
+        return "SUMO " + importlib.metadata.version("eclipse-sumo")
+
+    def close(self) -> None:
+        if self._started:
+            self.traci.close()
+            self._started = False
+        if SumoWorld._running is self:
+            SumoWorld._running = None

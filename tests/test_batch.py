@@ -56,14 +56,17 @@ def test_resume_skips_finished_runs_and_redoes_damaged_ones(tmp_path, scenarios_
 
 
 def test_a_failing_run_is_recorded_and_the_rest_finish(tmp_path, scenarios_dir):
+    # the SUMO configuration is only opened when a run starts: a missing one fails those runs alone
+    grid = 'world.sumo_config="sumo_nets/occlusion/occlusion.sumocfg","missing/nothing.sumocfg"'
     proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", "batch", *scen(scenarios_dir, "occlusion_1a"),
-                           "--seeds", "0-1", "--set", "duration=1.0", "--grid", 'world.backend="highway","sumo"',
+                           "--seeds", "0-1", "--set", "duration=1.0", "--set", 'world.backend="sumo"', "--grid", grid,
                            "--workers", "2", "--quiet", "--out", str(tmp_path)], capture_output=True, text=True)
     assert proc.returncode == 1
     _, rows = load_runs(tmp_path)
-    status = {(r["backend"], r["seed"]): (r["status"], r["error"]) for r in rows}
-    assert status[("highway", "0")][0] == status[("highway", "1")][0] == "ok"
-    assert status[("sumo", "0")][0] == "failed" and "world.backend" in status[("sumo", "0")][1]
+    status = {(r["world.sumo_config"], r["seed"]): (r["status"], r["error"]) for r in rows}
+    good, bad = "sumo_nets/occlusion/occlusion.sumocfg", "missing/nothing.sumocfg"
+    assert status[(good, "0")][0] == status[(good, "1")][0] == "ok"
+    assert status[(bad, "0")][0] == "failed" and "world.sumo_config" in status[(bad, "0")][1]
     assert "2 failed" in proc.stdout
 
 

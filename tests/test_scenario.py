@@ -38,7 +38,7 @@ def test_defaults_fill_what_a_file_leaves_out():
     (("particles = 1000", 'particles = "many"'), "belief.particles", "an integer"),
     (("length = 12.0", "length = -12.0"), "world.occluders[0].length", "a number > 0.0"),
     (("p_pedestrian = 0.2", "p_pedestrian = 1.5"), "belief.p_pedestrian", "in [0.0, 1.0]"),
-    (("duration = 8.0", "duration = 8.1"), "duration", "a multiple of 0.2 s"),
+    (("duration = 10.0", "duration = 10.1"), "duration", "a multiple of 0.2 s"),
     (("lateral = false", "lateral = 1"), "ego.lateral", "true or false"),
     (('epistemic = "kde"', 'epistemic = "fancy"'), "planner.epistemic", "one of 'kde', 'exact'"),
     (("x = 30.0\ny = -2.75", "x = 2.0\ny = -1.0"), "world.occluders[0]", "clear of the ego's start"),

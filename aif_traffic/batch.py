@@ -175,7 +175,7 @@ def finished(spec: RunSpec) -> dict | None:
         if data.get("batch", {}).get("key") == spec.key() and data["batch"].get("csv_sha256") == _sha256(csv):
             return data
     except (ValueError, KeyError, OSError):
-        pass
+        return None  # unreadable or foreign sidecar: the run is redone
     return None
 
 
@@ -239,11 +239,12 @@ def run_local(specs: Sequence[RunSpec], workers: int, on_done: Callable[[RunReco
                 if not proc.is_alive() and proc.exitcode is not None:
                     try:  # the result may have arrived just as the process ended
                         got, record = results.get(timeout=0.5)
+                    except queue.Empty:
+                        got = None
+                    if got is not None:
                         running.pop(got)[0].join()
                         on_done(record)
                         continue
-                    except queue.Empty:
-                        pass
                     running.pop(csv)
                     on_done(RunRecord(spec, "failed", error=f"worker process died (exit code {proc.exitcode})"))
 

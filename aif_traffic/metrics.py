@@ -78,6 +78,7 @@ def timesharing_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float
         "eyes_off_road": float(np.mean(off)),
         "lane_exits": int(np.sum(exits[1:] & ~exits[:-1]) + int(exits[0])),
         "max_y_std": float(np.nanmax(col("y_std"))),
+        "collision": bool(np.any(col("collision") > 0.5)),
     }
 
 

@@ -13,9 +13,9 @@ def _highway(scenario: Scenario) -> World:
 
 
 def _sumo(scenario: Scenario) -> World:
-    from aif_traffic.adapters.sumo import SumoWorld
+    from aif_traffic.adapters.sumo import SUMO_WORLDS
 
-    return SumoWorld(scenario)
+    return SUMO_WORLDS[scenario.model](scenario)
 
 
 BACKENDS = {"highway": _highway, "sumo": _sumo}

@@ -15,13 +15,14 @@ degrees clockwise from north: angle = 90 - degrees(heading).
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from aif_traffic import geometry
-from aif_traffic.kinematics import step_point_mass
+from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 
@@ -34,50 +35,59 @@ class SumoBusyError(RuntimeError):
     """libsumo runs one simulation per process: a second concurrent start is refused."""
 
 
-class SumoWorld:
-    """A Scenario 1 world on SUMO (``sumo_nets/occlusion`` by default)."""
+class SumoWorld(ABC):
+    """A scenario on SUMO.  Subclasses give the ego's dynamics and the world's sensor:
+    :class:`SumoOcclusionWorld` (Scenario 1) and :class:`SumoGazeWorld` (Scenario 2)."""
 
     backend = "sumo"
     dt = DT
     _running: "SumoWorld | None" = None  # libsumo's one simulation per process
 
+    default_config = "sumo_nets/occlusion/occlusion.sumocfg"
+
     def __init__(self, scenario: Scenario):
-        if scenario.model != "occlusion":
-            raise ScenarioError(scenario.source, "model", "'occlusion' on the sumo backend (time sharing runs on "
-                                "highway-env)", scenario.model)
         self.scenario = scenario
         self.config = self._config_path(scenario)
         net = self.config.with_name(self.config.stem + ".net.xml")
         if not net.is_file():
             raise ScenarioError(str(self.config), "net-file", f"the network {net} next to the configuration")
         self.net_file = net
-        self.lane_offset = self._lane_offset(net)
+        self.lane_offset = self._lane_offset(net)  # needs self.config
         self.half_width = scenario.world.lane_width / 2.0
-        self.sites = np.array([[s.x, s.y] for s in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
-        self.present = [s.present for s in scenario.world.pedestrian_sites]
         self.t = 0.0
         self._started = False
 
     # -- files ----------------------------------------------------------------------------------
-    @staticmethod
-    def _config_path(scenario: Scenario) -> Path:
-        name = scenario.world.sumo_config or "sumo_nets/occlusion/occlusion.sumocfg"
+    def _config_path(self, scenario: Scenario) -> Path:
+        name = scenario.world.sumo_config or self.default_config
         path = Path(name)
         for base in (Path(scenario.source).parent, Path.cwd(), ROOT):
             if (base / path).is_file():
                 return (base / path).resolve()
         raise ScenarioError(scenario.source, "world.sumo_config", "an existing .sumocfg file", name)
 
-    @staticmethod
-    def _lane_offset(net: Path) -> float:
+    def _lane_offset(self, net: Path) -> float:
         """SUMO y of the ego lane's centre: the leftmost lane of the first edge of route 'east'."""
+        import xml.etree.ElementTree as ET
+
         import sumolib
 
         try:
-            edge = sumolib.net.readNet(str(net)).getEdge("wc")
+            cfg = ET.parse(self.config).getroot()
+            routes = [self.config.parent / f for f in cfg.find("input/route-files").get("value").split(",")]
+            first = next(r.get("edges").split()[0] for f in routes for r in ET.parse(f).getroot().iter("route")
+                         if r.get("id") == "east")
+        except (ET.ParseError, AttributeError, StopIteration, OSError) as err:
+            raise ScenarioError(str(self.config), "route-files", f"route files with a route 'east' ({err})") from None
+        try:
+            edge = sumolib.net.readNet(str(net)).getEdge(first)
         except Exception as err:  # noqa: BLE001 - sumolib raises many kinds on a broken file
-            raise ScenarioError(str(net), "", f"a readable SUMO network with an edge 'wc' ({err})") from None
+            raise ScenarioError(str(net), "", f"a readable SUMO network with the edge {first!r} ({err})") from None
         lane = edge.getLanes()[-1]
+        if abs(lane.getWidth() - self.scenario.world.lane_width) > 1e-6:
+            raise ScenarioError(self.scenario.source, "world.sumo_config", f"a network whose ego lane is "
+                                f"world.lane_width = {self.scenario.world.lane_width} m wide ({net.name}: "
+                                f"{lane.getWidth()} m)")
         return float(np.mean([p[1] for p in lane.getShape()]))
 
     # -- life cycle -----------------------------------------------------------------------------
@@ -105,13 +115,9 @@ class SumoWorld:
             traci.vehicletype.setWidth(tid, o.width)
             traci.vehicle.add(vid, "east", typeID=tid, depart="now", departSpeed="0")
             self._occluders.append((vid, o))
-        ego = self.scenario.ego
-        traci.vehicle.add(EGO, "east", typeID="ego", depart="now", departSpeed=str(ego.speed))
-        self.state = {"x": ego.x, "y": ego.y, "vx": ego.speed, "vy": 0.0, "ax": 0.0, "ay": 0.0}
-        self.peds: dict[int, str] = {}
-        self._ped_last: dict[int, np.ndarray] = {}
+        traci.vehicle.add(EGO, "east", typeID="ego", depart="now", departSpeed=str(self.scenario.ego.speed))
         self._collided = False
-        self._conflict = False
+        self._init_state(seed)
         self._place()
         traci.simulation.step()
         # the scene is the scenario's: the route file's own parked vehicles (shown by sumo-gui) go
@@ -129,10 +135,10 @@ class SumoWorld:
     def _place(self) -> None:
         """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
         tr = self.traci
-        s = self.state
-        fx, fy = self._to_sumo(s["x"] + EGO_LENGTH / 2.0, s["y"])  # body aligned with the road
-        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0, keepRoute=2)
-        tr.vehicle.setSpeed(EGO, max(math.hypot(s["vx"], s["vy"]), 0.0))
+        x, y, heading, speed = self._pose()
+        fx, fy = self._to_sumo(x + EGO_LENGTH / 2.0 * math.cos(heading), y + EGO_LENGTH / 2.0 * math.sin(heading))
+        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0 - math.degrees(heading), keepRoute=2)
+        tr.vehicle.setSpeed(EGO, max(speed, 0.0))
         for vid, o in self._occluders:
             fx, fy = self._to_sumo(o.x + o.length / 2.0 * math.cos(o.heading), o.y + o.length / 2.0 * math.sin(o.heading))
             tr.vehicle.moveToXY(vid, "", 0, fx, fy, 90.0 - math.degrees(o.heading), keepRoute=2)
@@ -140,14 +146,8 @@ class SumoWorld:
 
     def step(self, action: Action) -> Observation:
         tr = self.traci
-        s = self.state
-        x, vx, ax, y, vy, ay = step_point_mass(s["x"], s["vx"], s["y"], s["vy"], action.acceleration,
-                                               action.lateral_acceleration, DT)
-        if self._collided:
-            vx = vy = ax = ay = 0.0
-            x, y = s["x"], s["y"]
-        self.state = {"x": float(x), "y": float(y), "vx": float(vx), "vy": float(vy), "ax": float(ax), "ay": float(ay)}
-        self._trigger_pedestrians()
+        self._advance(action)
+        self._before_step()
         self._place()
         try:
             tr.simulation.step()
@@ -156,6 +156,91 @@ class SumoWorld:
         self._collided |= any(c.collider == EGO or c.victim == EGO for c in tr.simulation.getCollisions())
         self.t = round(self.t + DT, 10)
         return self._observe()
+
+    # -- what a subclass gives ------------------------------------------------------------------
+    @abstractmethod
+    def _init_state(self, seed: int) -> None:
+        """Set the ego's initial true state."""
+
+    @abstractmethod
+    def _advance(self, action: Action) -> None:
+        """One 0.2 s step of the ego's true dynamics."""
+
+    @abstractmethod
+    def _pose(self) -> tuple[float, float, float, float]:
+        """x, y, body heading [rad] and speed of the ego in the road frame."""
+
+    def _before_step(self) -> None:
+        """Called after the ego has moved, before SUMO steps (deliberately empty by default)."""
+
+    @abstractmethod
+    def _observe(self) -> Observation:
+        """The world's sensor."""
+
+    @abstractmethod
+    def ground_truth(self) -> dict[str, Any]:
+        """The true ego state and events (for the CSV and metrics)."""
+
+    # -- the world's sensor ---------------------------------------------------------------------
+    def occluder_boxes(self) -> np.ndarray:
+        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5)."""
+        tr = self.traci
+        rows = []
+        for vid in tr.vehicle.getIDList():
+            if vid == EGO or vid in self._removed or tr.vehicle.getSpeed(vid) > 0.1:
+                continue
+            fx, fy = tr.vehicle.getPosition(vid)
+            heading = math.radians(90.0 - tr.vehicle.getAngle(vid))
+            length, width = tr.vehicle.getLength(vid), tr.vehicle.getWidth(vid)
+            cx, cy = fx - length / 2.0 * math.cos(heading), fy - length / 2.0 * math.sin(heading)
+            rows.append([cx, cy - self.lane_offset, length, width, heading])
+        return np.array(rows, dtype=float).reshape(-1, 5)
+
+    def version(self) -> str:
+        import importlib.metadata
+
+        return "SUMO " + importlib.metadata.version("eclipse-sumo")
+
+    def close(self) -> None:
+        if self._started:
+            self.traci.close()
+            self._started = False
+        if SumoWorld._running is self:
+            SumoWorld._running = None
+
+
+class SumoOcclusionWorld(SumoWorld):
+    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians."""
+
+    default_config = "sumo_nets/occlusion/occlusion.sumocfg"
+
+    def __init__(self, scenario: Scenario):
+        super().__init__(scenario)
+        self.sites = np.array([[p.x, p.y] for p in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
+        self.present = [p.present for p in scenario.world.pedestrian_sites]
+
+    def _init_state(self, seed: int) -> None:
+        ego = self.scenario.ego
+        self.state = {"x": ego.x, "y": ego.y, "vx": ego.speed, "vy": 0.0, "ax": 0.0, "ay": 0.0}
+        self.peds: dict[int, str] = {}
+        self._ped_last: dict[int, np.ndarray] = {}
+        self._conflict = False
+
+    def _advance(self, action: Action) -> None:
+        s = self.state
+        x, vx, ax, y, vy, ay = step_point_mass(s["x"], s["vx"], s["y"], s["vy"], action.acceleration,
+                                               action.lateral_acceleration, DT)
+        if self._collided:
+            vx = vy = ax = ay = 0.0
+            x, y = s["x"], s["y"]
+        self.state = {"x": float(x), "y": float(y), "vx": float(vx), "vy": float(vy), "ax": float(ax), "ay": float(ay)}
+
+    def _pose(self) -> tuple[float, float, float, float]:
+        s = self.state
+        return s["x"], s["y"], 0.0, math.hypot(s["vx"], s["vy"])  # a point mass does not yaw
+
+    def _before_step(self) -> None:
+        self._trigger_pedestrians()
 
     def _trigger_pedestrians(self) -> None:
         """A present pedestrian steps out on the crossing when the ego comes within trigger distance."""
@@ -172,21 +257,6 @@ class SumoWorld:
                 arrive = 3.0 if side_to == "cw" else tr.lane.getLength(f"{side_to}_0") - 3.0
                 tr.person.appendWalkingStage(pid, [side_from, side_to], arrivalPos=arrive)
                 self.peds[k] = pid
-
-    # -- the world's sensor ---------------------------------------------------------------------
-    def occluder_boxes(self) -> np.ndarray:
-        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5)."""
-        tr = self.traci
-        rows = []
-        for vid in tr.vehicle.getIDList():
-            if vid == EGO or vid in self._removed or tr.vehicle.getSpeed(vid) > 0.1:
-                continue
-            fx, fy = tr.vehicle.getPosition(vid)
-            heading = math.radians(90.0 - tr.vehicle.getAngle(vid))
-            length, width = tr.vehicle.getLength(vid), tr.vehicle.getWidth(vid)
-            cx, cy = fx - length / 2.0 * math.cos(heading), fy - length / 2.0 * math.sin(heading)
-            rows.append([cx, cy - self.lane_offset, length, width, heading])
-        return np.array(rows, dtype=float).reshape(-1, 5)
 
     def pedestrian_positions(self) -> dict[int, np.ndarray]:
         """Road-frame positions of the pedestrians that have stepped out.  SUMO removes a person
@@ -239,14 +309,58 @@ class SumoWorld:
                 "lane_exit": abs(s["y"]) > self.half_width, "ped_gap": min(gaps) if gaps else NAN,
                 "collision": self._collided}
 
-    def version(self) -> str:
-        import importlib.metadata
 
-        return "SUMO " + importlib.metadata.version("eclipse-sumo")
 
-    def close(self) -> None:
-        if self._started:
-            self.traci.close()
-            self._started = False
-        if SumoWorld._running is self:
-            SumoWorld._running = None
+class SumoGazeWorld(SumoWorld):
+    """Scenario 2 on SUMO (``sumo_nets/timesharing``): the kinematic-bicycle ego with steering
+    noise, and a sensor that masks position, heading and steering while the gaze is off the road."""
+
+    default_config = "sumo_nets/timesharing/timesharing.sumocfg"
+
+    def _init_state(self, seed: int) -> None:
+        ego = self.scenario.ego
+        self.rng = np.random.default_rng(seed)  # the world's steering disturbances
+        self.noise = steering_noise_scale(self.scenario.world.steering_noise, DT)
+        self.state = {"x": ego.x, "y": ego.y, "theta": 0.0, "delta": 0.0, "v": ego.speed, "a": 0.0, "w": 0.0}
+        self.gaze = 1
+
+    def _advance(self, action: Action) -> None:
+        s = self.state
+        x, y, th, dl, v, a = step_bicycle(s["x"], s["y"], s["theta"], s["delta"], s["v"], action.acceleration,
+                                          action.steering_rate, self.noise * self.rng.standard_normal(), DT)
+        if self._collided:
+            v, a = 0.0, 0.0
+        self.state = {"x": float(x), "y": float(y), "theta": float(th), "delta": float(dl), "v": float(v),
+                      "a": float(a), "w": float(action.steering_rate)}
+        self.gaze = int(action.gaze)
+
+    def _pose(self) -> tuple[float, float, float, float]:
+        s = self.state
+        return s["x"], s["y"], s["theta"], s["v"]
+
+    def _crossed(self) -> tuple[bool, bool]:
+        y = self.state["y"]
+        return y > self.half_width, y < -self.half_width
+
+    def _observe(self) -> Observation:
+        s = self.state
+        on = self.gaze == 1
+        left, right = self._crossed()
+        seen = (lambda v: float(v) + 0.0) if on else (lambda v: NAN)
+        return Observation(
+            t=self.t, x=seen(s["x"]), y=seen(s["y"]), heading=seen(s["theta"]), speed=s["v"],
+            vx=seen(s["v"] * math.cos(s["theta"])), vy=seen(s["v"] * math.sin(s["theta"])), ax=s["a"], ay=NAN,
+            steering=seen(s["delta"]), steering_rate=s["w"], gaze=self.gaze, lane_exit=left or right,
+            crossed_left=left, crossed_right=right,
+        )
+
+    def ground_truth(self) -> dict[str, Any]:
+        s = self.state
+        left, right = self._crossed()
+        return {"x": s["x"], "y": s["y"] + 0.0, "heading": s["theta"] + 0.0, "speed": s["v"],
+                "vx": s["v"] * math.cos(s["theta"]), "vy": s["v"] * math.sin(s["theta"]) + 0.0, "ax": s["a"],
+                "ay": NAN, "steering": s["delta"] + 0.0, "steering_rate": s["w"] + 0.0, "gaze": self.gaze,
+                "conflict": False, "lane_exit": left or right, "ped_gap": NAN, "collision": self._collided}
+
+
+SUMO_WORLDS = {"occlusion": SumoOcclusionWorld, "timesharing": SumoGazeWorld}

@@ -22,13 +22,12 @@ NETS = sorted(p.parent for p in (ROOT / "sumo_nets").glob("*/*.netccfg"))
 def test_net_regenerates_from_its_sources_and_sumo_accepts_it(folder, tmp_path):
     work = tmp_path / folder.name
     shutil.copytree(folder, work)
-    cfg = next(work.glob("*.netccfg"))
-    net = work / (cfg.stem + ".net.xml")
-    net.unlink()
-    subprocess.run([str(BIN / "netconvert"), "-c", cfg.name], cwd=work, check=True, capture_output=True)
-    strip = lambda text: [l for l in text.splitlines() if "<!--" not in l and "generated on" not in l]  # noqa: E731
-    committed = (folder / net.name).read_text()
-    assert strip(net.read_text()) == strip(committed) or "Generated" in committed  # same network
+    for cfg in sorted(work.glob("*.netccfg")):
+        net = work / (cfg.stem + ".net.xml")
+        net.unlink()
+        subprocess.run([str(BIN / "netconvert"), "-c", cfg.name], cwd=work, check=True, capture_output=True)
+        body = lambda text: text[text.index("<net "):]  # noqa: E731 - after netconvert's dated header comment
+        assert body(net.read_text()) == body((folder / net.name).read_text()), net.name
     for sumocfg in work.glob("*.sumocfg"):
         proc = subprocess.run([str(BIN / "sumo"), "-c", sumocfg.name, "-X", "auto", "--end", "10", "--no-step-log"],
                               cwd=work, capture_output=True, text=True, timeout=120)
@@ -80,6 +79,20 @@ def test_a_broken_config_names_the_file(tmp_path, scenarios_dir):
     with pytest.raises(ScenarioError, match="occlusion.net.xml"):
         make_world(load_scenario(scenarios_dir / "occlusion_1a.toml", [f'world.sumo_config="{bad}/occlusion.sumocfg"']),
                    backend="sumo")
+
+
+@pytest.mark.parametrize("name", ["baseline", "vts", "narrow"])
+def test_time_sharing_runs_on_sumo(runs, name):
+    """Scenario 2 on SUMO: the gaze mask, the glances and the lane keeping carry over."""
+    traj = runs(f"timesharing_{name}.toml", 0, ("world.backend=\"sumo\"", "duration=20.0"))
+    m = traj.metrics
+    assert traj.backend == "sumo" and m["lane_exits"] == 0 and not m["collision"]
+    if name == "baseline":
+        assert m["eyes_off_road"] == 0.0
+    else:
+        assert m["offroad_glances"] > 20 and 0.8 < m["mean_offroad_glance"] < 3.0
+        highway = runs(f"timesharing_{name}.toml", 0, ("duration=20.0",)).metrics
+        assert abs(m["mean_offroad_glance"] - highway["mean_offroad_glance"]) < 0.5
 
 
 def test_a_real_sumo_person_stepping_out_is_never_hit(runs):

@@ -109,18 +109,21 @@ def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: in
     traj = Trajectory(scenario, seed, world.backend, columns_for(scenario), simulator=world.version())
     obs = world.reset(seed)
     agent.reset(obs)
-    decide = []
+    decide, simulate = [], []
     for step in range(scenario.steps + 1):
         start = time.perf_counter()
         action, diag = agent.act(obs)
         decide.append(time.perf_counter() - start)
         traj.rows.append(_row(step, obs, diag, world.ground_truth(), n_sites))
         if step < scenario.steps:
+            start = time.perf_counter()
             obs = world.step(action)
+            simulate.append(time.perf_counter() - start)
     traj.metrics = summary_metrics(traj.rows, scenario)
-    ms = np.array(decide) * 1e3
+    ms, sim_ms = np.array(decide) * 1e3, np.array(simulate or [0.0]) * 1e3
     traj.timing = {"decision_median_ms": float(np.median(ms)), "decision_p90_ms": float(np.percentile(ms, 90)),
-                   "decisions": len(ms)}
+                   "decisions": len(ms), "world_step_median_ms": float(np.median(sim_ms)),
+                   "world_step_p90_ms": float(np.percentile(sim_ms, 90))}
     return traj
 
 
@@ -132,9 +135,22 @@ def run_scenario(scenario: Scenario, seed: int | None = None, backend: str | Non
     seed = scenario.seed if seed is None else seed
     world = make_world(scenario, backend)
     try:
+        if scenario.world.occluders_from_simulation:  # the driver's copy of the scene, read at the start
+            world.reset(seed)
+            scenario = with_occluders(scenario, world.occluder_boxes())
         return run_episode(world, make_agent(scenario, seed), scenario, seed)
     finally:
         world.close()
+
+
+def with_occluders(scenario: Scenario, boxes: np.ndarray) -> Scenario:
+    """The scenario with its occluders set to ``boxes`` (B, 5) in the road frame."""
+    import dataclasses
+
+    from aif_traffic.scenario import Occluder
+
+    occluders = [Occluder(float(x), float(y), float(ln), float(wd), float(hd)) for x, y, ln, wd, hd in boxes]
+    return dataclasses.replace(scenario, world=dataclasses.replace(scenario.world, occluders=occluders))
 
 
 def output_path(out_dir: str | Path, scenario: Scenario, backend: str, seed: int) -> Path:

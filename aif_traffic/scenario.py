@@ -84,10 +84,14 @@ class World:
     lane_width: float = spec(3.0, lo=0.0, lo_open=True, unit="m")
     speed_limit: float = spec(10.0, lo=0.0, lo_open=True, unit="m/s")
     sumo_config: str = spec("", doc="SUMO configuration for the sumo backend")
+    sumo_warmup: float = spec(0.0, lo=0.0, hi=600.0, unit="s", doc="SUMO runs this long before the ego enters "
+                              "(background traffic fills the street, buses reach their stops)")
     steering_noise: float = spec(0.001, lo=0.0, hi=1.0, unit="rad/s", doc="white noise on the steering rate (timesharing)")
-    occluders: list[Occluder] = spec(factory=list)
+    occluders: list[Occluder] = spec(factory=list, doc='boxes, or "from_simulation" (SUMO: stopped and parked '
+                                      'vehicles at the start)')
     pedestrian_sites: list[PedestrianSite] = spec(factory=list)
     pedestrian: PedestrianMotion = spec(factory=PedestrianMotion)
+    occluders_from_simulation: bool = field(default=False, metadata={"internal": True})  # set by the string
 
 
 @dataclass(frozen=True)
@@ -351,7 +355,16 @@ def scenario_from_dict(raw: dict, source: str = "<memory>", overrides: typing.It
     raw = copy.deepcopy(raw)
     for assignment in overrides:
         apply_override(raw, assignment)
+    world = raw.get("world")
+    from_simulation = isinstance(world, dict) and world.get("occluders") == "from_simulation"
+    if from_simulation:
+        world["occluders"] = []
     s = _build(Scenario, raw, source)
+    if from_simulation:
+        if s.world.backend != "sumo":
+            raise ScenarioError(source, "world.occluders", 'boxes ("from_simulation" needs world.backend = "sumo")',
+                                "from_simulation")
+        s = dataclasses.replace(s, world=dataclasses.replace(s.world, occluders_from_simulation=True))
     s = dataclasses.replace(s, source=source)
     _check_geometry(s)
     return s

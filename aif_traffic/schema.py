@@ -45,6 +45,9 @@ def _object_schema(cls) -> dict[str, Any]:
         if f.metadata.get("internal"):
             continue
         props[f.name] = _field_schema(hints[f.name], dict(f.metadata))
+        if cls.__name__ == "World" and f.name == "occluders":  # a list of boxes, or the one string
+            props[f.name] = {"oneOf": [props[f.name], {"const": "from_simulation"}],
+                             "description": props[f.name].pop("description", "")}
         if f.default is not dataclasses.MISSING:
             default = f.default
             props[f.name]["default"] = list(default) if isinstance(default, tuple) else default

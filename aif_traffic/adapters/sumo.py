@@ -107,8 +107,11 @@ class SumoWorld(ABC):
             raise ScenarioError(str(self.config), "", f"a configuration SUMO can load ({err})") from None
         SumoWorld._running, self._started = self, True
         self.traci = traci
+        for _ in range(int(round(self.scenario.world.sumo_warmup / DT))):  # let the street fill up
+            traci.simulation.step()
         self._occluders = []
-        for k, o in enumerate(self.scenario.world.occluders):
+        occluders = [] if self.scenario.world.occluders_from_simulation else self.scenario.world.occluders
+        for k, o in enumerate(occluders):
             vid, tid = f"occluder{k}", f"occluder{k}_type"
             traci.vehicletype.copy("parked", tid)
             traci.vehicletype.setLength(tid, o.length)
@@ -218,6 +221,19 @@ class SumoOcclusionWorld(SumoWorld):
         super().__init__(scenario)
         self.sites = np.array([[p.x, p.y] for p in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
         self.present = [p.present for p in scenario.world.pedestrian_sites]
+        self.walks = [self._crossing_edges(x, y) for x, y in self.sites]
+
+    def _crossing_edges(self, x: float, y: float) -> tuple[str, str]:
+        """Where a pedestrian of a site at (x, y) walks: from the sidewalk of the ego's-direction edge
+        that ends nearest to x (site on the right, y < 0) across to its reverse edge, or back."""
+        import sumolib
+
+        net = sumolib.net.readNet(str(self.net_file), withPedestrianConnections=True)
+        ends = [e for e in net.getEdges() if e.getFromNode().getCoord()[0] < e.getToNode().getCoord()[0]
+                and abs(e.getFromNode().getCoord()[1] - e.getToNode().getCoord()[1]) < 1e-6]
+        edge = min(ends, key=lambda e: abs(e.getToNode().getCoord()[0] - x))
+        back = next(e for e in edge.getToNode().getOutgoing() if e.getToNode() == edge.getFromNode())
+        return (edge.getID(), back.getID()) if y < 0 else (back.getID(), edge.getID())
 
     def _init_state(self, seed: int) -> None:
         ego = self.scenario.ego
@@ -249,12 +265,12 @@ class SumoOcclusionWorld(SumoWorld):
         for k, present in enumerate(self.present):
             if present and k not in self.peds and self.sites[k, 0] - self.state["x"] <= trigger:
                 pid = f"ped{k}"
-                side_from, side_to = ("wc", "cw") if self.sites[k, 1] < 0 else ("cw", "wc")
-                lane_len = tr.lane.getLength(f"{side_from}_0")
-                pos = lane_len - 0.5 if side_from == "wc" else 0.5
+                side_from, side_to = self.walks[k]
+                eastward = k < len(self.walks) and self.sites[k, 1] < 0  # starts on the ego's side
+                pos = tr.lane.getLength(f"{side_from}_0") - 0.5 if eastward else 0.5
                 tr.person.add(pid, side_from, pos, depart=-3, typeID="walker")  # -3: now
                 # across the crossing to the far sidewalk, where it stays (see pedestrian_positions)
-                arrive = 3.0 if side_to == "cw" else tr.lane.getLength(f"{side_to}_0") - 3.0
+                arrive = 3.0 if eastward else tr.lane.getLength(f"{side_to}_0") - 3.0
                 tr.person.appendWalkingStage(pid, [side_from, side_to], arrivalPos=arrive)
                 self.peds[k] = pid
 

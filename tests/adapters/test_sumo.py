@@ -105,3 +105,31 @@ def test_a_real_sumo_person_stepping_out_is_never_hit(runs):
         assert traj.backend == "sumo" and not m["collision"] and not m["conflict"]
         assert m["min_ped_gap"] >= 4.5
         assert traj.column("p_pedestrian")[-1] == 1.0 and traj.column("x")[-1] > 45.0
+
+
+def urban_checks(runs, seeds):
+    for seed in seeds:
+        cautious = runs("urban_bus_stop.toml", seed)
+        certain = runs("urban_bus_stop.toml", seed, ("belief.p_pedestrian=0.0",))
+        for traj in (cautious, certain):
+            assert traj.backend == "sumo" and not traj.metrics["collision"] and not traj.metrics["conflict"]
+            assert traj.column("x")[-1] >= 580.0  # past the bus stop and the second junction
+        x, v = cautious.column("x"), cautious.column("speed")
+        xc, vc = certain.column("x"), certain.column("speed")
+        near = lambda xs: (xs > 250.0) & (xs < 318.0)  # noqa: E731 - approaching the stopped bus
+        assert v[near(x)].min() < 6.0  # slows before the bus with a 20 % prior
+        assert vc[near(xc)].min() > 9.0  # and not when certain
+
+
+def test_urban_bus_stop_among_background_traffic(runs):
+    """The ego among SUMO's own cars, buses and pedestrians: no collision, through the street,
+    slows before the stopped bus only when it believes a pedestrian may be behind it."""
+    urban_checks(runs, range(3))
+    traj = runs("urban_bus_stop.toml", 0)
+    occluders = traj.scenario.world.occluders  # read from the simulation at the start
+    assert any(abs(o.x - 306.2) < 1.0 and o.length == 12.0 for o in occluders)
+
+
+@pytest.mark.slow
+def test_urban_bus_stop_over_ten_seeds(runs):
+    urban_checks(runs, range(10))

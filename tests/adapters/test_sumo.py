@@ -36,7 +36,7 @@ def test_net_regenerates_from_its_sources_and_sumo_accepts_it(folder, tmp_path):
 
 @pytest.mark.parametrize("sim", ["1a", "1b", "1c", "1d"])
 def test_sims_behave_on_sumo_as_on_highway_env(runs, sim):
-    for seed in range(2):
+    for seed in range(5):
         sumo = runs(f"occlusion_{sim}.toml", seed, ("world.backend=\"sumo\"",))
         highway = runs(f"occlusion_{sim}.toml", seed)
         assert sumo.backend == "sumo" and sumo.columns == highway.columns

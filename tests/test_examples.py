@@ -1,0 +1,35 @@
+"""Every example runs from a clean checkout (they are the README's API documentation)."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def run(name, tmp_path):
+    proc = subprocess.run([sys.executable, str(EXAMPLES / name)], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    return proc.stdout
+
+
+def test_run_scenario_example(tmp_path):
+    out = run("run_scenario.py", tmp_path)
+    assert (tmp_path / "out" / "example_run.csv").is_file() and (tmp_path / "out" / "example_run.json").is_file()
+    left = float(re.search(r"moved ([0-9.]+) m left", out).group(1))
+    assert left > 0.3  # even a 5 % prior makes the driver look behind the bus
+
+
+def test_own_gymnasium_loop_example(tmp_path):
+    out = run("own_loop.py", tmp_path)
+    assert "any conflict False" in out and "belief in the pedestrian 1.00" in out
+    assert float(re.search(r"closest approach ([0-9.]+) m", out).group(1)) >= 2.0
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.py")))
+def test_every_example_is_tested(name):
+    assert name in {"run_scenario.py", "own_loop.py"}, f"add a test for examples/{name}"

@@ -33,12 +33,44 @@ def cmd_run(args) -> int:
 
     scenario = load_scenario(args.scenario, args.set)
     seed = scenario.seed if args.seed is None else args.seed
-    traj = run_scenario(scenario, seed=seed, backend=args.backend)
+    if args.render:
+        traj = _run_rendered(scenario, seed, args)
+    else:
+        traj = run_scenario(scenario, seed=seed, backend=args.backend)
     csv = traj.to_csv(output_path(args.out, scenario, traj.backend, seed))
     print(csv)
+    if args.render:
+        print(csv.with_suffix(".frames.gif"))
     for key, value in traj.metrics.items():
         print(f"  {key:>14} = {value:.3f}" if isinstance(value, float) else f"  {key:>14} = {value}")
     print(f"  decision median {traj.timing['decision_median_ms']:.1f} ms over {traj.timing['decisions']} steps")
+    return 0
+
+
+def _run_rendered(scenario, seed: int, args):
+    """A highway-env run that keeps highway-env's own rgb_array frames, saved as a GIF."""
+    from aif_traffic.adapters.highway import HighwayWorld
+    from aif_traffic.animate import save_frames_gif
+    from aif_traffic.models import make_agent
+    from aif_traffic.runner import output_path, run_episode
+
+    if (args.backend or scenario.world.backend) != "highway":
+        raise ScenarioError(scenario.source, "--render", "the highway backend (SUMO renders in sumo-gui)")
+    frames = []
+    world = HighwayWorld(scenario, render_mode="rgb_array")
+    try:
+        traj = run_episode(world, make_agent(scenario, seed), scenario, seed, observer=lambda w: frames.append(w.render()))
+    finally:
+        world.close()
+    save_frames_gif(frames, output_path(args.out, scenario, "highway", seed).with_suffix(".frames.gif"))
+    return traj
+
+
+def cmd_animate(args) -> int:
+    from aif_traffic.animate import animate_run
+
+    out = args.out or str(Path(args.run).with_suffix(".gif"))
+    print(animate_run(args.run, out, fps=args.fps))
     return 0
 
 
@@ -178,7 +210,14 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--seed", type=int, default=None)
     add_set(q)
     q.add_argument("--out", default="out")
+    q.add_argument("--render", action="store_true", help="also save highway-env's own frames as a GIF")
     q.set_defaults(func=cmd_run)
+
+    q = sub.add_parser("animate", help="a run as a top-down animation with the belief beside it")
+    q.add_argument("run", metavar="RUN.csv")
+    q.add_argument("--out", default=None, help="run.gif (default) or run.mp4 (needs ffmpeg)")
+    q.add_argument("--fps", type=int, default=5)
+    q.set_defaults(func=cmd_animate)
 
     q = sub.add_parser("plot", help="plot trajectory CSVs")
     q.add_argument("runs", nargs="+")

@@ -25,12 +25,13 @@ BASE_COLUMNS = [
 def columns_for(scenario: Scenario) -> list[str]:
     """The CSV header of a scenario: the fixed columns, per-site ones when there are several
     sites, ``ped_gap`` (the true x-distance to a pedestrian still in the ego's path) and
-    ``collision`` (the ego has hit a solid object in the true world)."""
+    ``collision`` (the ego has hit a solid object in the true world) and ``y_mean`` (the belief's
+    mean lateral position, next to ``y_std``)."""
     cols = list(BASE_COLUMNS)
     n = len(scenario.world.pedestrian_sites)
     if n > 1:
         cols += [f"ped_observed_{k}" for k in range(n)] + [f"p_pedestrian_{k}" for k in range(n)]
-    return cols + ["ped_gap", "collision"]
+    return cols + ["ped_gap", "collision", "y_mean"]
 
 
 @dataclass
@@ -89,6 +90,7 @@ def _row(step: int, obs: Observation, diag, truth: dict, n_sites: int) -> dict[s
     row.update({
         "ped_observed": bool(np.all(obs.ped_observed)) if n_sites else None,
         "p_pedestrian": diag.belief.get("p_pedestrian"), "y_std": diag.belief.get("y_std"),
+        "y_mean": diag.belief.get("y_mean"),
         "pragmatic": diag.pragmatic, "epistemic": diag.epistemic, "efe": diag.efe,
     })
     if n_sites > 1:
@@ -98,17 +100,21 @@ def _row(step: int, obs: Observation, diag, truth: dict, n_sites: int) -> dict[s
     return row
 
 
-def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: int | None = None) -> Trajectory:
+def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: int | None = None,
+                observer=None) -> Trajectory:
     """Step ``world`` and ``agent`` for the scenario's duration; one row per 0.2 s step.
 
     Row k holds the world at t = 0.2 k, the belief after taking in that observation and the policy
     selected from it (whose first action moves the world to row k + 1).
+    ``observer(world)``, if given, is called after the reset and after every step (frames).
     """
     seed = scenario.seed if seed is None else seed
     n_sites = len(scenario.world.pedestrian_sites)
     traj = Trajectory(scenario, seed, world.backend, columns_for(scenario), simulator=world.version())
     obs = world.reset(seed)
     agent.reset(obs)
+    if observer is not None:
+        observer(world)
     decide, simulate = [], []
     for step in range(scenario.steps + 1):
         start = time.perf_counter()
@@ -119,6 +125,8 @@ def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: in
             start = time.perf_counter()
             obs = world.step(action)
             simulate.append(time.perf_counter() - start)
+            if observer is not None:
+                observer(world)
     traj.metrics = summary_metrics(traj.rows, scenario)
     ms, sim_ms = np.array(decide) * 1e3, np.array(simulate or [0.0]) * 1e3
     traj.timing = {"decision_median_ms": float(np.median(ms)), "decision_p90_ms": float(np.percentile(ms, 90)),

@@ -167,8 +167,10 @@ class Scenario:
         return int(round(self.duration / DT))
 
     def to_dict(self) -> dict:
+        """The scenario as a table that :func:`scenario_from_dict` reads back (resolved occluders)."""
         d = dataclasses.asdict(self)
         d.pop("source")
+        d["world"].pop("occluders_from_simulation")
         return d
 
 

@@ -30,6 +30,19 @@ def test_own_gymnasium_loop_example(tmp_path):
     assert float(re.search(r"closest approach ([0-9.]+) m", out).group(1)) >= 2.0
 
 
+def test_custom_layout_example(tmp_path):
+    out = run("custom_layout.py", tmp_path)
+    assert float(re.search(r"moved ([0-9.]+) m right", out).group(1)) > 0.3  # vans on the left: it moves right
+    assert (tmp_path / "out" / "vans_on_the_left.gif").stat().st_size > 10_000
+
+
+def test_sumo_traffic_example(tmp_path):
+    out = run("sumo_traffic.py", tmp_path)
+    assert "backend sumo" in out and "collision False" in out
+    assert float(re.search(r"slowest ([0-9.]+) m/s", out).group(1)) < 6.0
+
+
 @pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.py")))
 def test_every_example_is_tested(name):
-    assert name in {"run_scenario.py", "own_loop.py"}, f"add a test for examples/{name}"
+    assert name in {"run_scenario.py", "own_loop.py", "custom_layout.py", "sumo_traffic.py"}, \
+        f"add a test for examples/{name}"

@@ -144,6 +144,7 @@ class OcclusionModel:
         y = particles[:, Y]
         m = weights @ y if np.ptp(y) > 0.0 else y[0]  # identical particles: exactly 0, not 1e-17
         out["y_std"] = float(np.sqrt(max(weights @ (y - m) ** 2, 0.0)))
+        out["y_mean"] = float(m)
         return out
 
     def to_action(self, action: np.ndarray) -> Action:

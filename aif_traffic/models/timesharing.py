@@ -117,7 +117,7 @@ class TimesharingModel:
     def summary(self, particles: np.ndarray, weights: np.ndarray) -> dict[str, float]:
         y = particles[:, Y]
         m = weights @ y if np.ptp(y) > 0.0 else y[0]  # identical particles: exactly 0, not 1e-17
-        return {"y_std": float(np.sqrt(max(weights @ (y - m) ** 2, 0.0)))}
+        return {"y_std": float(np.sqrt(max(weights @ (y - m) ** 2, 0.0))), "y_mean": float(m)}
 
     def to_action(self, action: np.ndarray) -> Action:
         return Action(acceleration=float(action[0]), steering_rate=float(action[1]), gaze=int(action[2] >= 0.5))

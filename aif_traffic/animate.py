@@ -1,0 +1,150 @@
+"""``aif-traffic animate``: a run as a top-down animation with the driver's belief beside it.
+
+Reads a trajectory CSV and its JSON sidecar (for the scenario's layout).  Scenario 1: the road,
+the occluders, the pedestrian sites coloured by the belief that a pedestrian is there, the ego with
+its trail and its lines of sight to the sites (solid: clear, dashed: blocked).  Scenario 2: the
+lane, the ego and its trail, and the belief band of the lateral position (mean ± std) against the
+true position.  A side panel plots speed, lateral position, belief (or gaze) and the selected
+policy's pragmatic/epistemic/EFE values over time with a moving cursor.  GIF through matplotlib's
+Pillow writer; MP4 through ffmpeg where it is installed.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib import animation  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+from aif_traffic import geometry, io  # noqa: E402
+from aif_traffic.plots import draw_layout  # noqa: E402
+from aif_traffic.scenario import EGO_LENGTH, EGO_WIDTH, ScenarioError, scenario_from_dict  # noqa: E402
+
+
+def load_run(csv_path: str | Path):
+    """(scenario, columns dict of arrays) of a run written by ``aif-traffic run``/``batch``."""
+    csv_path = Path(csv_path)
+    side = csv_path.with_suffix(".json")
+    if not csv_path.is_file():
+        raise ScenarioError(str(csv_path), "", "an existing trajectory CSV")
+    if not side.is_file():
+        raise ScenarioError(str(side), "", "the run's JSON sidecar next to its CSV")
+    scenario = scenario_from_dict(json.loads(side.read_text())["scenario"], str(side))
+    columns, rows = io.read_csv(csv_path)
+    data = {c: np.array([r[c] for r in rows], dtype=float) for c in columns}
+    return scenario, data
+
+
+def _sight_lines(scenario, x: float, y: float):
+    """[(site, visible)] from the ego at (x, y)."""
+    boxes = geometry.boxes_array([o.box() for o in scenario.world.occluders])
+    out = []
+    for s in scenario.world.pedestrian_sites:
+        target = np.array([s.x, s.y])
+        out.append((target, bool(geometry.line_of_sight(np.array([x, y]), target, boxes))))
+    return out
+
+
+def animate_run(csv_path: str | Path, out: str | Path, fps: int = 5, window: tuple[float, float] = (-15.0, 35.0)) -> Path:
+    """Write the animation of one run; returns the file.  ``window``: x extent around the ego [m]."""
+    out = Path(out)
+    scenario, d = load_run(csv_path)
+    if out.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
+        raise ScenarioError(str(out), "", "a .gif (MP4 needs ffmpeg, which is not installed here)")
+    if out.suffix.lower() not in (".gif", ".mp4"):
+        raise ScenarioError(str(out), "", "an output ending in .gif or .mp4")
+    occlusion = scenario.model == "occlusion"
+    t, x, y = d["t"], d["x"], d["y"]
+    half = scenario.world.lane_width / 2.0
+
+    fig = plt.figure(figsize=(11, 4.6))
+    grid = fig.add_gridspec(4, 2, width_ratios=[1.6, 1.0], hspace=0.55, wspace=0.25)
+    road = fig.add_subplot(grid[:, 0])
+    panels = [fig.add_subplot(grid[i, 1]) for i in range(4)]
+    names = ["speed", "y", "p_pedestrian" if occlusion else "gaze", "efe"]
+    labels = ["speed [m/s]", "y [m]", "P(pedestrian)" if occlusion else "gaze (1 on road)", "policy value"]
+    for ax, name, label in zip(panels, names, labels):
+        if name == "efe":
+            ax.plot(t, d["pragmatic"], color="tab:blue", lw=1, label="pragmatic")
+            ax.plot(t, d["epistemic"], color="tab:orange", lw=1, label="epistemic")
+            ax.plot(t, d["efe"], color="black", lw=1, label="EFE")
+            ax.legend(fontsize=6, loc="upper right")
+        elif name == "y" and not occlusion:
+            ax.fill_between(t, d["y_mean"] - d["y_std"], d["y_mean"] + d["y_std"], color="tab:green", alpha=0.3,
+                            label="belief ± std")
+            ax.plot(t, y, color="black", lw=1, label="true")
+            ax.legend(fontsize=6, loc="upper right")
+        else:
+            ax.plot(t, d[name], color="black", lw=1, drawstyle="steps-post" if name == "gaze" else "default")
+        ax.set_ylabel(label, fontsize=7)
+        ax.tick_params(labelsize=6)
+    panels[-1].set_xlabel("time [s]", fontsize=7)
+    cursors = [ax.axvline(t[0], color="red", lw=1) for ax in panels]
+
+    draw_layout(road, scenario)
+    road.set_ylim(-half - 4.5, half + 4.5)
+    road.set_aspect("equal")
+    road.set_xlabel("x [m]")
+    road.set_ylabel("y [m] (+ left)")
+    site_dots = [road.plot([], [], "o", ms=9, zorder=5)[0] for _ in scenario.world.pedestrian_sites]
+    sight = [road.plot([], [], lw=1)[0] for _ in scenario.world.pedestrian_sites]
+    trail, = road.plot([], [], color="tab:green", lw=1)
+    band = road.fill_between([0.0], [0.0], [0.0], alpha=0.0)  # the lateral belief band (Scenario 2)
+    ego = Rectangle((0, 0), EGO_LENGTH, EGO_WIDTH, facecolor="tab:green", edgecolor="black", zorder=6)
+    road.add_patch(ego)
+    title = road.set_title("")
+
+    def frame(i: int):
+        nonlocal band
+        xi, yi = x[i], y[i]
+        road.set_xlim(xi + window[0], xi + window[1])
+        ego.set_xy((xi - EGO_LENGTH / 2.0, yi - EGO_WIDTH / 2.0))
+        trail.set_data(x[: i + 1], y[: i + 1])
+        if occlusion:
+            for k, ((target, visible), dot, line) in enumerate(zip(_sight_lines(scenario, xi, yi), site_dots, sight)):
+                p = d[f"p_pedestrian_{k}"][i] if f"p_pedestrian_{k}" in d else d["p_pedestrian"][i]
+                dot.set_data([target[0]], [target[1]])
+                dot.set_color(plt.cm.coolwarm(float(p)))
+                line.set_data([xi, target[0]], [yi, target[1]])
+                line.set_linestyle("-" if visible else "--")
+                line.set_color("tab:green" if visible else "tab:red")
+            title.set_text(f"t = {t[i]:.1f} s   P(pedestrian) = {d['p_pedestrian'][i]:.2f}")
+        else:
+            band.remove()
+            lo, hi = d["y_mean"][: i + 1] - d["y_std"][: i + 1], d["y_mean"][: i + 1] + d["y_std"][: i + 1]
+            band = road.fill_between(x[: i + 1], lo, hi, color="tab:green", alpha=0.3)
+            ego.set_facecolor("tab:green" if d["gaze"][i] > 0.5 else "tab:orange")
+            title.set_text(f"t = {t[i]:.1f} s   gaze {'on road' if d['gaze'][i] > 0.5 else 'OFF ROAD'}   "
+                           f"σ(y) = {d['y_std'][i]:.3f} m")
+        for c in cursors:
+            c.set_xdata([t[i], t[i]])
+        return [ego, trail, title, *site_dots, *sight, *cursors]
+
+    anim = animation.FuncAnimation(fig, frame, frames=len(t), blit=False)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.stem}.part{out.suffix}")
+    writer = animation.PillowWriter(fps=fps) if out.suffix.lower() == ".gif" else animation.FFMpegWriter(fps=fps)
+    anim.save(tmp, writer=writer, dpi=70)
+    plt.close(fig)
+    tmp.replace(out)  # atomic: a reader sees the old animation or the whole new one
+    return out
+
+
+def save_frames_gif(frames: list[np.ndarray], out: str | Path, fps: int = 5) -> Path:
+    """highway-env's own rgb_array frames as a GIF (Pillow)."""
+    from PIL import Image
+
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    images = [Image.fromarray(f) for f in frames]
+    tmp = out.with_name(f".{out.stem}.part.gif")
+    images[0].save(tmp, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+    tmp.replace(out)
+    return out

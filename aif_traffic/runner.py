@@ -100,15 +100,17 @@ def _row(step: int, obs: Observation, diag, truth: dict, n_sites: int) -> dict[s
     return row
 
 
-def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario, seed: int | None = None,
+def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario | None = None, seed: int | None = None,
                 observer=None) -> Trajectory:
     """Step ``world`` and ``agent`` for the scenario's duration; one row per 0.2 s step.
 
     Row k holds the world at t = 0.2 k, the belief after taking in that observation and the policy
     selected from it (whose first action moves the world to row k + 1).
     ``observer(world)``, if given, is called after the reset and after every step (frames).
+    ``scenario`` defaults to the world's; ``seed`` to the agent's.
     """
-    seed = scenario.seed if seed is None else seed
+    scenario = world.scenario if scenario is None else scenario
+    seed = agent.seed if seed is None else seed
     n_sites = len(scenario.world.pedestrian_sites)
     traj = Trajectory(scenario, seed, world.backend, columns_for(scenario), simulator=world.version())
     obs = world.reset(seed)

@@ -84,9 +84,27 @@ def run_bench(quick: bool = False) -> dict:
         result["variants"] = {k: {"median_ms": v["median_ms"], "p90_ms": v["p90_ms"],
                                   "rolled_out_particles": v["rolled_out_particles"]} for k, v in variants.items()}
         out[model] = result
+    if not quick:
+        out["throughput"] = {f"{w}_worker{'s' if w > 1 else ''}": batch_throughput(w) for w in (1, 2)}
     out["machine"] = {"cpu": _cpu_model(), "python": platform.python_version(), "numpy": np.__version__,
                       "threads": {v: os.environ.get(v, "") for v in THREAD_VARS}}
     return out
+
+
+def batch_throughput(workers: int, seeds: int = 6) -> dict:
+    """Runs per minute of a batch of Scenario 1 runs (1a and 1c, ``seeds`` seeds each) on ``workers``
+    processes, written to a temporary folder."""
+    import tempfile
+
+    from aif_traffic.batch import expand, run_batch
+
+    files = [str(scenarios_dir() / f) for f in ("occlusion_1a.toml", "occlusion_1c.toml")]
+    with tempfile.TemporaryDirectory() as tmp:
+        specs = expand(files, list(range(seeds)), [], tmp)
+        start = time.perf_counter()
+        result = run_batch(specs, tmp, workers=workers)
+        seconds = time.perf_counter() - start
+    return {"runs": len(result.records), "seconds": round(seconds, 2), "runs_per_minute": round(60.0 * len(result.records) / seconds, 1)}
 
 
 def _cpu_model() -> str:

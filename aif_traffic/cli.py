@@ -182,7 +182,7 @@ def cmd_bench(args) -> int:
         return 0
     print(f"CPU: {result['machine']['cpu']}, one thread")
     for model, r in result.items():
-        if model == "machine":
+        if model in ("machine", "throughput"):
             continue
         s = r["sizes"]
         print(f"{model} ({r['scenario']}, {r['estimator']}): median {r['median_ms']:.1f} ms, p90 {r['p90_ms']:.1f} ms "
@@ -192,6 +192,9 @@ def cmd_bench(args) -> int:
         for name, v in r["variants"].items():
             print(f"    {name:>14}: median {v['median_ms']:8.1f} ms, p90 {v['p90_ms']:8.1f} ms, "
                   f"{v['rolled_out_particles']} particles rolled out")
+    for name, v in result.get("throughput", {}).items():
+        print(f"batch throughput, {name.replace('_', ' ')}: {v['runs']} Scenario 1 runs (10 s) in {v['seconds']:.1f} s = "
+              f"{v['runs_per_minute']:.0f} runs per minute")
     return 0
 
 

@@ -67,7 +67,8 @@ class SumoWorld(ABC):
         raise ScenarioError(scenario.source, "world.sumo_config", "an existing .sumocfg file", name)
 
     def _lane_offset(self, net: Path) -> float:
-        """SUMO y of the ego lane's centre: the leftmost lane of the first edge of route 'east'."""
+        """SUMO y of the ego lane's centre: the leftmost lane of the first edge of route 'east'
+        (reads the network once, as ``self.net``)."""
         import xml.etree.ElementTree as ET
 
         import sumolib
@@ -80,7 +81,8 @@ class SumoWorld(ABC):
         except (ET.ParseError, AttributeError, StopIteration, OSError) as err:
             raise ScenarioError(str(self.config), "route-files", f"route files with a route 'east' ({err})") from None
         try:
-            edge = sumolib.net.readNet(str(net)).getEdge(first)
+            self.net = sumolib.net.readNet(str(net), withPedestrianConnections=True)
+            edge = self.net.getEdge(first)
         except Exception as err:  # noqa: BLE001 - sumolib raises many kinds on a broken file
             raise ScenarioError(str(net), "", f"a readable SUMO network with the edge {first!r} ({err})") from None
         lane = edge.getLanes()[-1]
@@ -226,10 +228,7 @@ class SumoOcclusionWorld(SumoWorld):
     def _crossing_edges(self, x: float, y: float) -> tuple[str, str]:
         """Where a pedestrian of a site at (x, y) walks: from the sidewalk of the ego's-direction edge
         that ends nearest to x (site on the right, y < 0) across to its reverse edge, or back."""
-        import sumolib
-
-        net = sumolib.net.readNet(str(self.net_file), withPedestrianConnections=True)
-        ends = [e for e in net.getEdges() if e.getFromNode().getCoord()[0] < e.getToNode().getCoord()[0]
+        ends = [e for e in self.net.getEdges() if e.getFromNode().getCoord()[0] < e.getToNode().getCoord()[0]
                 and abs(e.getFromNode().getCoord()[1] - e.getToNode().getCoord()[1]) < 1e-6]
         edge = min(ends, key=lambda e: abs(e.getToNode().getCoord()[0] - x))
         back = next(e for e in edge.getToNode().getOutgoing() if e.getToNode() == edge.getFromNode())

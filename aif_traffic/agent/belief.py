@@ -23,6 +23,29 @@ def systematic_indices(weights: np.ndarray, n: int, rng: np.random.Generator) ->
     return np.searchsorted(cdf, points, side="right").clip(0, len(weights) - 1)
 
 
+def distinct_rows(particles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of (N, D) particles in lexicographic order, and each row's index into them.
+
+    The same result as ``np.unique(particles, axis=0, return_inverse=True)``, but sorting only the
+    columns that vary across particles (a belief is mostly identical observed columns: in Scenario 1
+    only the pedestrian contexts differ), which is an order of magnitude cheaper.
+    Returns values (U, D) and inverse (N,).
+    """
+    n = particles.shape[0]
+    varying = np.flatnonzero(np.any(particles != particles[:1], axis=0))
+    if varying.size == 0:
+        return particles[:1].copy(), np.zeros(n, dtype=np.intp)
+    keys = particles[:, varying]
+    order = np.lexsort(keys.T[::-1])
+    ordered = keys[order]
+    new = np.empty(n, dtype=bool)
+    new[0] = True
+    new[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
+    inverse = np.empty(n, dtype=np.intp)
+    inverse[order] = np.cumsum(new) - 1
+    return particles[order[new]], inverse
+
+
 @dataclass(frozen=True)
 class ParticleBelief:
     """N weighted particles over the model's state vector.
@@ -95,8 +118,8 @@ class ParticleBelief:
         rollouts: the same expected free energy from fewer rollouts).
         Returns particles (n or fewer, state_dim) and weights summing to 1.
         """
-        values, inverse = np.unique(self.particles, axis=0, return_inverse=True)
-        mass = np.bincount(inverse.ravel(), weights=self.weights, minlength=values.shape[0])
+        values, inverse = distinct_rows(self.particles)
+        mass = np.bincount(inverse, weights=self.weights, minlength=values.shape[0])
         idx = systematic_indices(mass / mass.sum(), n, rng)
         if not merge:
             return values[idx], np.full(n, 1.0 / n)

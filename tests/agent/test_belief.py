@@ -2,7 +2,11 @@ import logging
 
 import numpy as np
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from aif_traffic.agent import ParticleBelief, systematic_indices
+from aif_traffic.agent.belief import distinct_rows
 
 
 def test_systematic_resampling_keeps_proportions():
@@ -57,3 +61,16 @@ def test_summaries():
     assert np.allclose(belief.mean(), [2.0, 0.5])
     assert np.allclose(belief.std(), [np.sqrt(2.0), 0.5])
     assert np.isclose(belief.probability(1, 1.0), 0.5)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 40), st.integers(1, 6), st.integers(0, 2**32 - 1))
+def test_distinct_rows_is_np_unique(n, d, seed):
+    rng = np.random.default_rng(seed)
+    particles = rng.integers(0, 3, size=(n, d)).astype(float)  # few values: many repeated rows
+    particles[:, rng.random(d) < 0.5] = 1.5  # and constant columns
+    values, inverse = distinct_rows(particles)
+    ref_values, ref_inverse = np.unique(particles, axis=0, return_inverse=True)
+    np.testing.assert_array_equal(values, ref_values)
+    np.testing.assert_array_equal(inverse, ref_inverse.ravel())
+    np.testing.assert_array_equal(values[inverse], particles)

@@ -26,11 +26,14 @@ from typing import Literal
 
 import numpy as np
 
+from aif_traffic.agent.entropy_kernel import kde_entropy_groups, kde_entropy_particles
+
 EntropyEstimator = Literal["exact", "kde"]
 
 _LOG_SQRT_2PI = 0.5 * np.log(2.0 * np.pi)
 _CONSTANT_RTOL = 1e-9
 _MAX_PAIR_ELEMENTS = 4_000_000
+_LOO_CHUNK = 65_536  # pairwise kernel values per block of the leave-one-out KDE
 
 
 def pragmatic_value(log_preference: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -39,8 +42,9 @@ def pragmatic_value(log_preference: np.ndarray, weights: np.ndarray) -> np.ndarr
     log_preference: (plans, particles, horizon), broadcastable along particles; weights:
     (particles,) normalised.  Returns (plans, horizon).
     """
-    lp = np.broadcast_to(log_preference, (log_preference.shape[0], weights.shape[0], log_preference.shape[2]))
-    return np.einsum("mph,p->mh", lp, weights)
+    if log_preference.shape[1] == 1:  # the same for every particle (or averaged by the model)
+        return log_preference[:, 0, :] * weights.sum()
+    return np.einsum("mph,p->mh", log_preference, weights)
 
 
 _FEW_PARTICLES = 8  # up to this many particles, pairwise comparison beats sorting
@@ -109,6 +113,7 @@ def kde_entropy(
     weights: np.ndarray,
     n_samples: float | None = None,
     bandwidth_floor: float = 0.0,
+    compiled: bool = False,
 ) -> np.ndarray:
     """Gaussian-KDE resubstitution entropy of predicted observations [nats].
 
@@ -118,9 +123,18 @@ def kde_entropy(
     exactly the pairwise KDE of the full set.
     bandwidth_floor: 0 drops constant dimensions (point mass -> 0 nats); > 0 keeps every
     dimension with h_d >= floor (a point mass then has the floor kernel's entropy).
+    compiled: use the loop form (:mod:`aif_traffic.agent.entropy_kernel`; numba must be installed).
     Returns (plans, horizon).
     """
     n = float(n_samples) if n_samples is not None else 1.0 / float(np.sum(weights**2))
+    if compiled:
+        obs = np.asarray(observations, dtype=float)
+        if obs.shape[1] <= _FEW_PARTICLES:
+            return kde_entropy_particles(obs, np.ascontiguousarray(weights, dtype=float), n, float(bandwidth_floor))
+        values, w = distinct_observations(obs, weights)
+        m, h, u, d = values.shape
+        out = kde_entropy_groups(values.reshape(m * h, u, d), w.reshape(m * h, u), n, float(bandwidth_floor))
+        return out.reshape(m, h)
     values, w = weighted_observations(observations, weights)  # (M, H, U, d), (M, H, U)
     m, h, u, d = values.shape
     mean = np.einsum("mhud,mhu->mhd", values, w)
@@ -153,21 +167,34 @@ def kde_entropy(
     return out.reshape(m, h) - log_norm
 
 
+def particle_variance(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Weighted variance over particles, the last axis: (..., P), (P,) -> (...).
+
+    Two passes (the mean, then the squared deviations from it), in the values' precision.
+    """
+    w = weights.astype(values.dtype, copy=False)
+    dev = values - (values @ w)[..., None]
+    return (dev * dev) @ w
+
+
+def variance_information(variance: np.ndarray, noise: np.ndarray) -> np.ndarray:
+    """Σ_d ½ log(1 + σ_d² / noise_d²) [nats]: variance (..., d), noise (d,) -> (...)."""
+    return 0.5 * np.log1p(variance / np.asarray(noise, dtype=float) ** 2).sum(axis=-1)
+
+
 def gaussian_information(values: np.ndarray, weights: np.ndarray, noise: np.ndarray) -> np.ndarray:
     """Closed-form epistemic value of a noisy look at continuous states [nats].
 
     Per observed dimension d, the mutual information between a Gaussian state with the particles'
     weighted variance σ_d² and an observation of it with noise ``noise_d``:
-    Σ_d ½ log(1 + σ_d² / noise_d²), i.e. predictive entropy minus ambiguity with the predictive
-    distribution taken as a product of Gaussian marginals (like the KDE's product kernel; the full
-    covariance would count the nearly collinear y and θ once).  A point mass is worth 0; a wide
-    cloud about Σ_d log(σ_d / noise_d).  values: (G, P, d); weights: (P,); noise: (d,).
-    Returns (G,).
+    Σ_d ½ log(1 + σ_d² / noise_d²) (:func:`variance_information`), i.e. predictive entropy minus
+    ambiguity with the predictive distribution taken as a product of Gaussian marginals (like the
+    KDE's product kernel; the full covariance would count the nearly collinear y and θ once).  A
+    point mass is worth 0; a wide cloud about Σ_d log(σ_d / noise_d).  values: (G, P, d);
+    weights: (P,); noise: (d,).  Returns (G,).
     """
-    z = values / noise
-    dz = z - np.einsum("gpd,p->gd", z, weights)[:, None, :]
-    var = np.einsum("gpd,p->gd", dz * dz, weights)
-    return 0.5 * np.log1p(var).sum(axis=-1)
+    variance = particle_variance(np.moveaxis(values, -1, 0), weights)  # (d, G)
+    return variance_information(np.moveaxis(variance, 0, -1), noise)
 
 
 def loo_kde_information(values: np.ndarray, weights: np.ndarray, floor: np.ndarray,
@@ -187,15 +214,23 @@ def loo_kde_information(values: np.ndarray, weights: np.ndarray, floor: np.ndarr
     mean = np.einsum("gpd,p->gd", values, weights)
     sigma = np.sqrt(np.maximum(np.einsum("gpd,p->gd", (values - mean[:, None, :]) ** 2, weights), 0.0))
     h = np.maximum(sigma * n ** (-1.0 / (d + 4.0)), floor)  # (G, d)
-    scaled = (values / h[:, None, :]).astype(np.float32)  # float32: ample for kernel sums
-    quad = np.zeros((g, p, p), dtype=np.float32)
-    for k in range(d):
-        diff = scaled[:, :, None, k] - scaled[:, None, :, k]
-        quad += diff * diff
-    kernel = np.exp(-0.5 * quad) * weights.astype(np.float32)  # (G, P, P): w_j K(o_i - o_j), unnormalised
+    # centred and scaled by h / √2, float32: ample for kernel sums, and exp(-Σ diff²) is the kernel
+    scaled = ((values - mean[:, None, :]) / (h[:, None, :] * np.sqrt(2.0))).astype(np.float32)
+    w32 = weights.astype(np.float32)
+    loo = np.empty((g, p))
+    chunk = max(1, _LOO_CHUNK // (p * p))  # (chunk, P, P) blocks stay in cache
     idx = np.arange(p)
-    kernel[:, idx, idx] = 0.0
-    loo = kernel.sum(axis=-1, dtype=np.float64) / (1.0 - weights)  # (G, P)
+    for start in range(0, g, chunk):
+        block = scaled[start:start + chunk]
+        quad = np.subtract(block[:, :, None, 0], block[:, None, :, 0])
+        np.square(quad, out=quad)
+        for k in range(1, d):
+            diff = np.subtract(block[:, :, None, k], block[:, None, :, k])
+            quad += np.square(diff, out=diff)
+        kernel = np.exp(np.negative(quad, out=quad), out=quad)  # (chunk, P, P): K(o_i - o_j), unnormalised
+        kernel[:, idx, idx] = 0.0  # leave each particle's own kernel out
+        loo[start:start + chunk] = kernel @ w32
+    loo /= 1.0 - weights  # (G, P)
     log_norm = np.log(h).sum(axis=-1) + d * _LOG_SQRT_2PI  # (G,)
     entropy = -(np.log(np.maximum(loo, np.finfo(float).tiny)) @ weights) + log_norm
     point_mass = np.sum(np.log(floor)) + d * _LOG_SQRT_2PI  # this estimate for identical observations
@@ -209,6 +244,7 @@ class EpistemicConfig:
     estimator: EntropyEstimator = "kde"
     weight: float = 1.0  # precision λ on the epistemic term
     bandwidth_floor: float = 0.0  # kde only
+    compiled: bool = False  # kde: the numba loop form (set where numba is installed)
 
 
 def epistemic_value(
@@ -226,7 +262,8 @@ def epistemic_value(
     if config.estimator == "exact":
         entropy = exact_entropy(observations, weights)
     elif config.estimator == "kde":
-        entropy = kde_entropy(observations, weights, n_samples=n_samples, bandwidth_floor=config.bandwidth_floor)
+        entropy = kde_entropy(observations, weights, n_samples=n_samples, bandwidth_floor=config.bandwidth_floor,
+                              compiled=config.compiled)
     else:
         raise ValueError(f"unknown entropy estimator {config.estimator!r}; expected 'exact' or 'kde'")
     if ambiguity is not None:

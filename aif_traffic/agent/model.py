@@ -48,7 +48,9 @@ class ActionSpace:
 class Rollout:
     """Predicted consequences of M plans for P particles over H steps.
 
-    log_preference: (plans, particles|1, horizon) Σ over preferences of log P(o_τ).
+    log_preference: (plans, particles|1, horizon) Σ over preferences of log P(o_τ); a model whose
+        planning particles are equally weighted (a stochastic model: they are never merged) may
+        average over them itself and return (plans, 1, horizon).
     observations: (plans, particles, horizon, d) the information-bearing observation vectors
         entering the predictive entropy (null observations encoded as the model's placeholder).
     ambiguity: (plans, particles, horizon) entropy of P(o|s), or None when observations are a

@@ -72,7 +72,10 @@ class CEMPlanner:
         plans = np.empty((m, h, self.space.dim))
         if len(self._cont):
             noise = rng.standard_normal((m, h, len(self._cont)))
-            plans[..., self._cont] = np.clip(mean + std * noise, self._low[self._cont], self._high[self._cont])
+            noise *= std
+            noise += mean
+            np.maximum(noise, self._low[self._cont], out=noise)
+            plans[..., self._cont] = np.minimum(noise, self._high[self._cont], out=noise)
         if len(self._disc):
             u = rng.random((m, h, len(self._disc)))
             cdf = np.cumsum(probs, axis=-1)

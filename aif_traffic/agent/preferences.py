@@ -40,14 +40,17 @@ class Triangular:
     outside: float = -20.0
 
     def log_prob(self, o: np.ndarray) -> np.ndarray:
-        o = np.asarray(o, dtype=float)
-        span = self.high - self.low
-        rising = 2.0 * (o - self.low) / (span * (self.mode - self.low))
-        falling = 2.0 * (self.high - o) / (span * (self.high - self.mode))
-        density = np.where(o <= self.mode, rising, falling)
+        """log of 2/(high - low) · min((o - low)/(mode - low), (high - o)/(high - mode)), the
+        rising side below the mode and the falling side above it; in float32 for float32 input."""
+        o = np.asarray(o)
+        if o.dtype.kind != "f":
+            o = o.astype(float)
+        ft = o.dtype.type
+        rising = (o - ft(self.low)) * ft(1.0 / (self.mode - self.low))
+        falling = (ft(self.high) - o) * ft(1.0 / (self.high - self.mode))
         with np.errstate(divide="ignore"):
-            logp = np.log(np.maximum(density, 0.0))
-        return np.maximum(logp, self.outside)
+            logp = np.log(np.maximum(np.minimum(rising, falling), ft(0.0)))
+        return np.maximum(logp + ft(np.log(2.0 / (self.high - self.low))), ft(self.outside))
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from aif_traffic.agent import ActiveInferenceAgent, AgentConfig, CEMConfig, EpistemicConfig
+from aif_traffic.compiled import use_compiled
 from aif_traffic.models.occlusion import OcclusionModel
 from aif_traffic.models.timesharing import TimesharingModel
 from aif_traffic.scenario import DT, Scenario
@@ -21,7 +22,8 @@ def agent_config(scenario: Scenario) -> AgentConfig:
         belief_particles=scenario.belief.particles,
         planning_particles=pl.particles,
         cem=CEMConfig(horizon=int(round(pl.horizon / DT)), plans=pl.plans, elites=pl.elites, iterations=pl.iterations),
-        epistemic=EpistemicConfig(estimator=pl.epistemic, weight=pl.epistemic_weight, bandwidth_floor=pl.kde_bandwidth_floor),
+        epistemic=EpistemicConfig(estimator=pl.epistemic, weight=pl.epistemic_weight, bandwidth_floor=pl.kde_bandwidth_floor,
+                                  compiled=use_compiled(pl.compiled)),
     )
 
 

@@ -25,7 +25,9 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, Triangular
+from aif_traffic.compiled import use_compiled
 from aif_traffic.kinematics import step_point_mass
+from aif_traffic.models.occlusion_kernel import box_constants, occlusion_paths
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
@@ -57,6 +59,8 @@ class OcclusionModel:
         w, pref, pl = scenario.world, scenario.preferences, scenario.planner
         self.scenario = scenario
         self.boxes = geometry.boxes_array([o.box() for o in w.occluders])
+        self._frame, self._foot = box_constants(self.boxes, EGO_LENGTH, EGO_WIDTH)
+        self.compiled = use_compiled(pl.compiled)
         self.sites = np.array([[s.x, s.y] for s in w.pedestrian_sites], dtype=float).reshape(-1, 2)
         self.n_sites = self.sites.shape[0]
         self.half_width = w.lane_width / 2.0
@@ -162,10 +166,18 @@ class OcclusionModel:
         """Information-bearing observation vectors for eye positions.
 
         eye: (..., P, 2); present: (P, K); pos: (P, K, 2); conflict: (..., P) bool.
-        Returns (..., P, 3K + 1): per site (o^I, o^ped_x, o^ped_y), then o^C.  A pedestrian seen
-        absent and a site not seen both give the null placeholder for o^ped; o^I tells them apart.
+        Returns (..., P, 3K + 1) (:meth:`observations`).
         """
         visible = geometry.line_of_sight(eye[..., None, :], pos, self.boxes)  # (..., P, K)
+        return self.observations(visible, present, pos, conflict)
+
+    def observations(self, visible: np.ndarray, present: np.ndarray, pos: np.ndarray, conflict: np.ndarray):
+        """visible: (..., K) site in line of sight; present (..., K) and pos (..., K, 2) broadcastable
+        against it; conflict: (...).
+
+        Returns (..., 3K + 1): per site (o^I, o^ped_x, o^ped_y), then o^C.  A pedestrian seen
+        absent and a site not seen both give the null placeholder for o^ped; o^I tells them apart.
+        """
         seen = visible & present
         px = np.where(seen, pos[..., 0], self.null)
         py = np.where(seen, pos[..., 1], self.null)
@@ -183,29 +195,24 @@ class OcclusionModel:
     def rollout(self, particles: np.ndarray, plans: np.ndarray, rng: np.random.Generator) -> Rollout:
         """Deterministic rollouts.  particles: (P, D); plans: (M, H, 2).
 
-        The loop over the horizon only integrates the point mass; preferences, line of sight
-        and observations are evaluated on whole (plans, particles, horizon) arrays.
+        The ego paths, lines of sight, conflicts and occluder contacts come from the compiled
+        kernel (:mod:`aif_traffic.models.occlusion_kernel`) or, with ``planner.compiled = false`` or
+        without numba, from :meth:`paths` (whole-array numpy); preferences and observations are
+        then evaluated on whole (plans, particles, horizon) arrays.
         """
-        m, h, _ = plans.shape
-        p = particles.shape[0]
-        shape = (m, p, h)
-        xs, vxs, axs, ys, vys = (np.empty(shape) for _ in range(5))
-        x, vx, y, vy = (particles[None, :, c] for c in (X, VX, Y, VY))  # (1, P)
-        for t in range(h):
-            x, vx, ax, y, vy, _ = step_point_mass(x, vx, y, vy, plans[:, None, t, 0], plans[:, None, t, 1], self.dt)
-            xs[:, :, t], vxs[:, :, t], axs[:, :, t], ys[:, :, t], vys[:, :, t] = x, vx, ax, y, vy
-        ay = plans[:, None, :, 1]  # (M, 1, H)
-
         present, pos = self.ped_state(particles)
         in_path = present & ~geometry.pedestrian_cleared(self.sites[:, 1], pos[..., 1], self.half_width, self.clear_margin)
-        x_prev = np.concatenate([np.broadcast_to(particles[None, :, X, None], (m, p, 1)), xs[:, :, :-1]], axis=2)
-        ped_x = pos[None, :, None, :, 0]  # (1, P, 1, K)
-        d = self.safe_distance
-        near = (ped_x > x_prev[..., None] - d) & (ped_x < xs[..., None] + d)  # swept over the step
-        conflict = np.any(near & in_path[None, :, None, :], axis=-1)  # (M, P, H)
+        if self.compiled:
+            ego = [np.ascontiguousarray(particles[:, c]) for c in (X, VX, Y, VY)]
+            xs, vxs, axs, ys, vys, obs, conflict, hits = occlusion_paths(
+                *ego, np.ascontiguousarray(plans, dtype=float), self.dt, np.ascontiguousarray(pos), present, in_path,
+                float(self.null), self._frame, self._foot, self.safe_distance, EGO_LENGTH / 2.0, EGO_WIDTH / 2.0)
+        else:
+            xs, vxs, axs, ys, vys, obs, conflict, hits = self.paths(particles, plans, present, pos, in_path)
+        m, p, _ = xs.shape
         before = np.logical_or.accumulate(conflict, axis=2)
         event = conflict & ~np.concatenate([np.zeros((m, p, 1), dtype=bool), before[:, :, :-1]], axis=2)
-
+        ay = plans[:, None, :, 1]  # (M, 1, H)
         pref = self.preferences
         log_pref = (
             pref.speed.log_prob(np.hypot(vxs, vys))
@@ -215,8 +222,26 @@ class OcclusionModel:
             + pref.lane_exit.log_prob(np.abs(ys) > self.half_width)
             + pref.conflict.log_prob(event)
         )
-        log_pref = log_pref + pref.conflict.log_prob(self.hits_occluder(xs, ys))
-        eye = np.stack([xs, ys], axis=-1)  # (M, P, H, 2)
-        eye = np.moveaxis(eye, 2, 0)  # (H, M, P, 2): particles last before the coordinate
-        obs = self.observe_pedestrians(eye, present, pos, np.moveaxis(conflict, 2, 0))
-        return Rollout(log_preference=log_pref, observations=np.moveaxis(obs, 0, 2))
+        log_pref = log_pref + pref.conflict.log_prob(hits)
+        return Rollout(log_preference=log_pref, observations=obs)
+
+    def paths(self, particles: np.ndarray, plans: np.ndarray, present: np.ndarray, pos: np.ndarray, in_path: np.ndarray):
+        """The pure-numpy reference of the compiled kernel: ego paths (M, P, H) x 5, observations
+        (M, P, H, 3K + 1), conflict and hits (M, P, H).  Only the point mass is integrated step by step."""
+        m, h, _ = plans.shape
+        p = particles.shape[0]
+        shape = (m, p, h)
+        xs, vxs, axs, ys, vys = (np.empty(shape) for _ in range(5))
+        x, vx, y, vy = (particles[None, :, c] for c in (X, VX, Y, VY))  # (1, P)
+        for t in range(h):
+            x, vx, ax, y, vy, _ = step_point_mass(x, vx, y, vy, plans[:, None, t, 0], plans[:, None, t, 1], self.dt)
+            xs[:, :, t], vxs[:, :, t], axs[:, :, t], ys[:, :, t], vys[:, :, t] = x, vx, ax, y, vy
+        x_prev = np.concatenate([np.broadcast_to(particles[None, :, X, None], (m, p, 1)), xs[:, :, :-1]], axis=2)
+        ped_x = pos[None, :, None, :, 0]  # (1, P, 1, K)
+        d = self.safe_distance
+        near = (ped_x > x_prev[..., None] - d) & (ped_x < xs[..., None] + d)  # swept over the step
+        conflict = np.any(near & in_path[None, :, None, :], axis=-1)  # (M, P, H)
+        eye = np.stack([xs, ys], axis=-1)[..., None, :]  # (M, P, H, 1, 2)
+        visible = geometry.line_of_sight(eye, pos[None, :, None], self.boxes)  # (M, P, H, K)
+        obs = self.observations(visible, present[:, None], pos[:, None], conflict)
+        return xs, vxs, axs, ys, vys, obs, conflict, self.hits_occluder(xs, ys)

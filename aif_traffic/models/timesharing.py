@@ -21,10 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from aif_traffic.agent.efe import gaussian_information, loo_kde_information
+from aif_traffic.agent.efe import loo_kde_information, particle_variance, variance_information
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Bernoulli, Gaussian, Triangular
-from aif_traffic.kinematics import step_bicycle, steering_noise_scale
+from aif_traffic.kinematics import WHEELBASE, step_bicycle, steering_noise_scale
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, Scenario
 
@@ -50,6 +50,7 @@ class TimesharingModel:
     deterministic = False
     dt = DT
     state_dim = STATE_DIM
+    dtype = np.float32  # of the lateral rollouts (:meth:`lateral_paths`)
 
     def __init__(self, scenario: Scenario):
         w, pref, pl = scenario.world, scenario.preferences, scenario.planner
@@ -123,12 +124,68 @@ class TimesharingModel:
         return Action(acceleration=float(action[0]), steering_rate=float(action[1]), gaze=int(action[2] >= 0.5))
 
     # -- the driver's view ----------------------------------------------------------------------
-    def information(self, values: np.ndarray) -> np.ndarray:
-        """Epistemic value of looking at (y, θ) with the configured estimator: (G, P, 2) -> (G,)."""
-        weights = np.full(values.shape[1], 1.0 / values.shape[1])
-        if self.estimator == "gaussian":
-            return gaussian_information(values, weights, self.resolution)
-        return loo_kde_information(values, weights, self.resolution, n_samples=self.n_planning)
+    def information(self, ys: np.ndarray, headings: np.ndarray, on_road: np.ndarray) -> np.ndarray:
+        """Epistemic value of looking at (y, θ) with the configured estimator, at on-road steps.
+
+        ys, headings: (H, M, P) predicted lateral positions and headings; on_road: (H, M) bool.
+        Returns (H, M) [nats], 0 at off-road steps (the null carries no information).
+        """
+        weights = np.full(ys.shape[-1], 1.0 / ys.shape[-1])
+        if self.estimator == "gaussian":  # closed form: only the particles' variances
+            variance = np.stack([particle_variance(ys, weights), particle_variance(headings, weights)], axis=-1)
+            return np.where(on_road, variance_information(variance, self.resolution), 0.0)
+        out = np.zeros(on_road.shape)
+        looks = np.nonzero(on_road)
+        if looks[0].size:
+            values = np.stack([ys[looks], headings[looks]], axis=-1).astype(float)  # (G, P, 2)
+            out[looks] = loo_kde_information(values, weights, self.resolution, n_samples=self.n_planning)
+        return out
+
+    def speeds(self, v0: np.ndarray, accelerations: np.ndarray) -> np.ndarray:
+        """Speeds of the bicycle's v_{t+1} = max(v_t + a_t dt, 0) for every step at once.
+
+        v0: (M, 1) or (M, P) initial speeds; accelerations: (M, H).  Returns (M, ., H + 1): v_0 .. v_H.
+        The recursion is a random walk reflected at 0, v_t = S_t - min(0, min_{k<=t} S_k) with
+        S_t = v_0 + Σ_{s<t} a_s dt, so a cumulative sum and a cumulative minimum replace the loop.
+        """
+        walk = np.concatenate([v0[..., None], v0[..., None] + np.cumsum(accelerations * self.dt, axis=1)[:, None, :]], axis=-1)
+        return walk - np.minimum(np.minimum.accumulate(walk, axis=-1), 0.0)
+
+    def lateral_paths(self, particles: np.ndarray, plans: np.ndarray, speeds: np.ndarray, noise: np.ndarray):
+        """Lateral position and heading after each step, for every plan and particle.
+
+        particles: (P, D); plans: (M, H, 3); speeds: (M, 1|P, H) the speed entering each step;
+        noise: (H, P) steering-angle disturbances (common to all plans).  The kinematic bicycle of
+        :func:`kinematics.step_bicycle` (explicit Euler on the old heading and steering angle):
+        the steering angle is a sum of commands and disturbances, so it is formed at once, and the
+        heading and the lateral position are running sums of tan δ and sin θ over the horizon.
+        x is not needed: no preference and no observation of the driver's model depends on it.
+        Arithmetic in ``self.dtype`` (float32: headings of ~0.05 rad and offsets of ~1 m keep
+        ~1e-8 rad and ~1e-7 m, three orders below the resolution the driver tells apart).
+        Returns y, θ: (H, M, P).
+        """
+        m, h, _ = plans.shape
+        p = particles.shape[0]
+        ft = self.dtype
+        steer = np.zeros((h, m), dtype=ft)
+        steer[1:] = np.cumsum(plans[:, :-1, 1] * self.dt, axis=1).T  # Σ_{s<t} w_s dt
+        disturb = np.zeros((h, p), dtype=ft)
+        disturb[1:] = np.cumsum(noise[:-1], axis=0)
+        delta = (particles[:, DL] + disturb).astype(ft)[:, None, :] + steer[:, :, None]  # (H, M, P)
+        v = np.moveaxis(speeds, 2, 0).astype(ft)  # (H, M, 1|P)
+        heading = np.tan(delta, out=delta)
+        heading *= v * ft(self.dt / WHEELBASE)  # heading increments v_t / L tan δ_t dt
+        heading[0] += particles[:, TH].astype(ft)
+        for t in range(1, h):
+            heading[t] += heading[t - 1]
+        lateral = np.empty_like(heading)
+        lateral[0] = np.sin(particles[:, TH].astype(ft))
+        np.sin(heading[:-1], out=lateral[1:])  # the heading entering each step
+        lateral *= v * ft(self.dt)
+        lateral[0] += particles[:, Y].astype(ft)
+        for t in range(1, h):
+            lateral[t] += lateral[t - 1]
+        return lateral, heading
 
     def rollout(self, particles: np.ndarray, plans: np.ndarray, rng: np.random.Generator) -> Rollout:
         """Stochastic rollouts (the steering noise).  particles: (P, D); plans: (M, H, 3).
@@ -140,36 +197,26 @@ class TimesharingModel:
         p = particles.shape[0]
         a_cmd, w_cmd = plans[:, :, 0], plans[:, :, 1]  # (M, H)
         v0 = particles[:, V]
-        v = np.full((m, 1), v0[0]) if np.all(v0 == v0[0]) else np.broadcast_to(v0, (m, p)).copy()
-        vs = np.empty((h,) + v.shape)  # speeds entering each step, then the resulting ones
-        accs = np.empty_like(vs)
-        speeds = np.empty_like(vs)
-        for t in range(h):
-            vs[t] = v
-            v_new = np.maximum(v + a_cmd[:, t, None] * self.dt, 0.0)
-            accs[t] = (v_new - v) / self.dt
-            speeds[t] = v = v_new
+        v0 = np.full((m, 1), v0[0]) if np.all(v0 == v0[0]) else np.broadcast_to(v0, (m, p))
+        walk = self.speeds(v0, a_cmd)  # (M, 1|P, H + 1)
+        entering, speeds = walk[..., :-1], walk[..., 1:]
+        accs = (speeds - entering) / self.dt
         # common random numbers: every plan meets the same disturbances, so plans are compared on
         # their own merits rather than on their luck (each rollout is still a sample of the model)
-        noise = self.noise * rng.standard_normal((h, 1, p))
-        ys = np.empty((h, m, p))
-        ths = np.empty((h, m, p))
-        x, y, th, dl = (np.broadcast_to(particles[None, :, c], (m, p)) for c in (X, Y, TH, DL))
-        for t in range(h):
-            x, y, th, dl, _, _ = step_bicycle(x, y, th, dl, vs[t], 0.0, w_cmd[:, t, None], noise[t], self.dt)
-            ys[t], ths[t] = y, th
-        on_road = plans[:, :, 2].T[:, :, None] >= 0.5  # (H, M, 1)
+        noise = self.noise * rng.standard_normal((h, 1, p))[:, 0, :]
+        ys, ths = self.lateral_paths(particles, plans, entering, noise)  # (H, M, P)
+        on_road = plans[:, :, 2] >= 0.5  # (M, H)
         pref = self.preferences
-        per_plan = (  # (H, M, 1)
+        per_plan = (  # (M, 1|P, H)
             pref.speed.log_prob(speeds) + pref.acceleration.log_prob(accs)
-            + pref.steering_rate.log_prob(w_cmd.T[:, :, None]) + pref.gaze.log_prob(on_road)
+            + (pref.steering_rate.log_prob(w_cmd) + pref.gaze.log_prob(on_road))[:, None, :]
         )
-        per_particle = pref.lane_exit.log_prob(np.abs(ys) > self.half_width) + np.where(
-            on_road, pref.lane_keeping.log_prob(ys), 0.0)  # (H, M, P)
-        log_pref = np.moveaxis(per_plan + per_particle, 0, 2)  # (M, P, H)
-        epistemic = np.zeros((h, m))
-        looks = np.nonzero(on_road[:, :, 0])  # (step, plan) pairs with an on-road glance
-        if looks[0].size:
-            values = np.stack([ys[looks], ths[looks]], axis=-1)  # (G, P, 2)
-            epistemic[looks] = self.information(values)
+        # lane keeping is a preference over the observed position: only at on-road steps.  The
+        # planning particles of this stochastic model are equally weighted (systematic draws, never
+        # merged), so per-particle preferences are averaged here: log_preference is (M, 1, H).
+        lane = pref.lane_keeping.log_prob(ys).mean(axis=-1) * on_road.T  # (H, M)
+        exits = np.count_nonzero(np.abs(ys) > self.half_width, axis=-1) / p  # share of particles off the lane
+        lane += exits * pref.lane_exit.penalty
+        log_pref = per_plan + lane.T[:, None, :]  # (M, 1, H)
+        epistemic = self.information(ys, ths, on_road.T)
         return Rollout(log_preference=log_pref, epistemic=epistemic.T)

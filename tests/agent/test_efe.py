@@ -107,3 +107,18 @@ def test_distinct_values_give_the_same_entropies_as_all_particles():
     # the KDE over distinct values equals the brute force over all particles
     for m, h in ((0, 0), (2, 3)):
         assert np.isclose(kde_entropy(obs, w)[m, h], brute_force_kde(obs[m, :, h], w, n), rtol=1e-9)
+
+
+@pytest.mark.parametrize("particles", [1, 2, 5, 8, 30])
+@pytest.mark.parametrize("floor", [0.0, 1e-3])
+def test_compiled_kde_equals_the_numpy_estimate(particles, floor):
+    """Both KDE paths (few particles and distinct values) agree with the numpy version."""
+    rng = np.random.default_rng(particles)
+    obs = rng.integers(0, 3, size=(6, particles, 7, 4)).astype(float)
+    obs[..., 1] = np.where(obs[..., 1] > 1, NULL, obs[..., 1] + rng.normal(0.0, 1.0, obs[..., 1].shape))
+    obs[:, :, 3:5] = obs[:, :, 2:3]  # repeated groups along the horizon (the kernel reuses them)
+    w = rng.random(particles)
+    w /= w.sum()
+    ref = kde_entropy(obs, w, n_samples=128, bandwidth_floor=floor)
+    got = kde_entropy(obs, w, n_samples=128, bandwidth_floor=floor, compiled=True)
+    np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12)

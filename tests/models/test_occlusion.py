@@ -84,3 +84,27 @@ def test_selected_policy_slows_and_looks_only_with_uncertainty(scenarios_dir, se
             assert diag.epistemic == pytest.approx(0.0)
         assert np.isclose(diag.efe, -(diag.pragmatic + diag.epistemic))
         assert diag.belief["p_pedestrian"] == pytest.approx(prior)
+
+
+@pytest.mark.parametrize("layout", ["occlusion_1c.toml", "layouts/junction_corner.toml", "layouts/two_parked_cars.toml",
+                                    "layouts/truck_and_van.toml", "layouts/bus_left.toml"])
+def test_compiled_rollout_equals_the_numpy_reference(scenarios_dir, layout):
+    """The numba kernel and the whole-array numpy code give the same rollouts, bit for bit, for
+    scattered particles (ego states, contexts, pedestrians moved) and random plans."""
+    compiled = OcclusionModel(load_scenario(scenarios_dir / layout))
+    reference = OcclusionModel(load_scenario(scenarios_dir / layout, ["planner.compiled=false"]))
+    assert compiled.compiled and not reference.compiled
+    rng = np.random.default_rng(3)
+    p = compiled.initial_particles(40, rng)
+    p[:, 0] += rng.normal(0.0, 8.0, 40)
+    p[:, 1] = np.abs(p[:, 1] + rng.normal(0.0, 4.0, 40))
+    p[:, 3] += rng.normal(0.0, 1.0, 40)
+    p[:, 4] = rng.normal(0.0, 0.5, 40)
+    p[:8, 7::3] += rng.normal(0.0, 3.0, (8, compiled.n_sites))  # pedestrians seen off their sites
+    p[:8, 8::3] += rng.normal(0.0, 3.0, (8, compiled.n_sites))
+    plans = np.stack([rng.normal(0.0, 3.0, (32, 20)), rng.normal(0.0, 1.0, (32, 20))], axis=-1)
+    a, b = compiled.rollout(p, plans, None), reference.rollout(p, plans, None)
+    np.testing.assert_array_equal(a.log_preference, b.log_preference)
+    np.testing.assert_array_equal(a.observations, b.observations)
+    assert 0.05 < a.observations[..., 0].mean() < 0.95  # some sites seen, some hidden
+    assert np.any(a.log_preference < -5000.0)  # some conflicts or occluder contacts

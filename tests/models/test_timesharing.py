@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from aif_traffic.agent.efe import gaussian_information, loo_kde_information
+from aif_traffic.kinematics import step_bicycle
 from aif_traffic.models import TimesharingModel, make_agent
 from aif_traffic.models.timesharing import G, TH, Y
 from aif_traffic.records import Observation
@@ -79,3 +80,32 @@ def test_baseline_never_looks_away_and_vts_does(scenarios_dir):
         action, diag = agent.act(observation())
         assert (action.gaze == 0) == looks_away
         assert 0.0 <= diag.belief["y_std"] < 1e-12
+
+
+@pytest.mark.parametrize("dtype, tol", [(np.float64, 1e-12), (np.float32, 1e-5)])
+def test_rollout_paths_are_the_worlds_bicycle(model, dtype, tol):
+    """The closed-form speeds and the running sums of the lateral paths reproduce step-by-step
+    kinematics.step_bicycle (what the world integrates), also through a stop, in either precision."""
+    rng = np.random.default_rng(4)
+    p = model.initial_particles(16, rng)
+    p[:, Y] += rng.normal(0.0, 0.3, 16)
+    p[:, TH] = rng.normal(0.0, 0.02, 16)
+    p[:, 3] = rng.normal(0.0, 0.005, 16)  # steering angle
+    plans = np.stack([rng.normal(0.0, 2.0, (8, 20)), rng.normal(0.0, 0.01, (8, 20)), np.ones((8, 20))], axis=-1)
+    plans[0, :, 0] = -6.0  # brakes to a standstill
+    noise = model.noise * rng.standard_normal((20, 16))
+    walk = model.speeds(np.full((8, 1), 10.0), plans[:, :, 0])
+    v = np.full((8, 1), 10.0)
+    x, y, th, dl = (np.broadcast_to(p[None, :, c], (8, 16)) for c in (0, Y, TH, 3))
+    ys, ths = [], []
+    for t in range(20):
+        np.testing.assert_allclose(walk[:, :, t], v, atol=1e-12)
+        x, y, th, dl, v, _ = step_bicycle(x, y, th, dl, v, plans[:, t, 0:1], plans[:, t, 1:2], noise[t], model.dt)
+        ys.append(y)
+        ths.append(th)
+    assert np.all(walk[0, 0, -5:] == 0.0)
+    model.dtype = dtype
+    got_y, got_th = model.lateral_paths(p, plans, walk[..., :-1], noise)
+    assert got_y.dtype == dtype
+    np.testing.assert_allclose(got_y, np.array(ys), atol=tol)
+    np.testing.assert_allclose(got_th, np.array(ths), atol=tol)

@@ -1,0 +1,118 @@
+"""Compiled rollout of the Scenario 1 point mass with line of sight, conflict and footprint tests.
+
+One fused loop over (plan, particle, step) that computes what :meth:`OcclusionModel.rollout_paths`
+computes with whole-array numpy operations: the same point mass (:func:`kinematics.step_point_mass`),
+the same Liang-Barsky line of sight (:func:`geometry.segments_cross_boxes`) and the same separating-axis
+footprint test (:func:`geometry.footprints_overlap_boxes`), operation for operation, so the two agree
+to the last bit (tests compare them).  Box constants come from :func:`box_constants`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from aif_traffic import geometry
+from aif_traffic.compiled import kernel
+
+_PARALLEL_EPS = geometry._PARALLEL_EPS
+
+
+def box_constants(boxes: np.ndarray, ego_length: float, ego_width: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per-box constants of the two tests.
+
+    Returns frame (B, 6): centre x, y, cos, sin of the heading, half length, half width (line of
+    sight); footprint (B, 12): corner extents x min/max, y min/max, centre x, y, then per box axis
+    its unit vector and the half extents of box plus footprint along it (overlap).
+    """
+    b = geometry.boxes_array(boxes)
+    c, s = np.cos(b[:, 4]), np.sin(b[:, 4])
+    frame = np.stack([b[:, 0], b[:, 1], c, s, b[:, 2] / 2.0, b[:, 3] / 2.0], axis=1)
+    corners = geometry.box_corners(b)
+    hl, hw = ego_length / 2.0, ego_width / 2.0
+    ac, as_ = np.abs(c), np.abs(s)
+    foot = np.stack([
+        corners[..., 0].min(-1), corners[..., 0].max(-1), corners[..., 1].min(-1), corners[..., 1].max(-1),
+        b[:, 0], b[:, 1],
+        c, s, b[:, 2] / 2.0 + (hl * ac + hw * as_),
+        -s, c, b[:, 3] / 2.0 + (hl * as_ + hw * ac),
+    ], axis=1)
+    return np.ascontiguousarray(frame.reshape(-1, 6)), np.ascontiguousarray(foot.reshape(-1, 12))
+
+
+@kernel
+def occlusion_paths(x0, vx0, y0, vy0, plans, dt, targets, present, in_path, null, frame, foot, safe_distance,
+                    half_length, half_width):
+    """Ego paths and what they reveal.
+
+    x0, vx0, y0, vy0: (P,) ego state per particle; plans: (M, H, 2) accelerations;
+    targets: (P, K, 2) pedestrian positions; present: (P, K) a pedestrian at the site;
+    in_path: (P, K) a present pedestrian not yet across; null: the placeholder of an unseen position.
+    Returns xs, vxs, axs (realised), ys, vys (M, P, H); observations (M, P, H, 3K + 1) as
+    :meth:`OcclusionModel.observations` forms them; conflict and hits (M, P, H): a pedestrian in
+    path within ``safe_distance`` along x during the step, and the ego's footprint overlapping an
+    occluder.
+    """
+    m_plans, horizon = plans.shape[0], plans.shape[1]
+    n_part, n_sites, n_boxes = targets.shape[0], targets.shape[1], frame.shape[0]
+    shape = (m_plans, n_part, horizon)
+    xs, vxs, axs, ys, vys = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
+    obs = np.empty((m_plans, n_part, horizon, 3 * n_sites + 1))
+    conflict = np.zeros(shape, dtype=np.bool_)
+    hits = np.zeros(shape, dtype=np.bool_)
+    # the targets in each box's frame do not depend on the plan
+    tb = np.empty((n_part, n_sites, n_boxes, 2))
+    for p in range(n_part):
+        for k in range(n_sites):
+            for b in range(n_boxes):
+                dx, dy = targets[p, k, 0] - frame[b, 0], targets[p, k, 1] - frame[b, 1]
+                tb[p, k, b, 0] = dx * frame[b, 2] + dy * frame[b, 3]
+                tb[p, k, b, 1] = -dx * frame[b, 3] + dy * frame[b, 2]
+    for m in range(m_plans):
+        for p in range(n_part):
+            x, vx, y, vy = x0[p], vx0[p], y0[p], vy0[p]
+            for t in range(horizon):
+                ax_cmd, ay_cmd = plans[m, t, 0], plans[m, t, 1]
+                vx_new = max(vx + ax_cmd * dt, 0.0)
+                ax_eff = (vx_new - vx) / dt
+                vy_new = vy + ay_cmd * dt
+                x_prev = x
+                x = x + 0.5 * (vx + vx_new) * dt
+                y = y + 0.5 * (vy + vy_new) * dt
+                vx, vy = vx_new, vy_new
+                xs[m, p, t], vxs[m, p, t], axs[m, p, t], ys[m, p, t], vys[m, p, t] = x, vx, ax_eff, y, vy
+                for k in range(n_sites):
+                    px = targets[p, k, 0]
+                    if in_path[p, k] and px > x_prev - safe_distance and px < x + safe_distance:
+                        conflict[m, p, t] = True
+                    seen = True
+                    for b in range(n_boxes):
+                        dx, dy = x - frame[b, 0], y - frame[b, 1]
+                        a0 = dx * frame[b, 2] + dy * frame[b, 3]
+                        a1 = -dx * frame[b, 3] + dy * frame[b, 2]
+                        t_enter, t_exit, inside = 0.0, 1.0, True
+                        for axis in range(2):
+                            pa = a0 if axis == 0 else a1
+                            da = tb[p, k, b, axis] - pa
+                            h = frame[b, 4 + axis]
+                            if abs(da) < _PARALLEL_EPS:
+                                inside = inside and abs(pa) < h
+                            else:
+                                t1, t2 = (-h - pa) / da, (h - pa) / da
+                                t_enter = max(t_enter, min(t1, t2))
+                                t_exit = min(t_exit, max(t1, t2))
+                        if inside and t_enter < t_exit:
+                            seen = False
+                            break
+                    obs[m, p, t, 3 * k] = 1.0 if seen else 0.0
+                    obs[m, p, t, 3 * k + 1] = px if seen and present[p, k] else null
+                    obs[m, p, t, 3 * k + 2] = targets[p, k, 1] if seen and present[p, k] else null
+                obs[m, p, t, 3 * n_sites] = 1.0 if conflict[m, p, t] else 0.0
+                for b in range(n_boxes):
+                    f = foot[b]
+                    sep = x + half_length <= f[0] or x - half_length >= f[1] or y + half_width <= f[2] or y - half_width >= f[3]
+                    sep = sep or abs((x - f[4]) * f[6] + (y - f[5]) * f[7]) >= f[8]
+                    sep = sep or abs((x - f[4]) * f[9] + (y - f[5]) * f[10]) >= f[11]
+                    if not sep:
+                        hits[m, p, t] = True
+                        break
+    return xs, vxs, axs, ys, vys, obs, conflict, hits

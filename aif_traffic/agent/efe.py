@@ -174,7 +174,8 @@ def particle_variance(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """
     w = weights.astype(values.dtype, copy=False)
     dev = values - (values @ w)[..., None]
-    return (dev * dev) @ w
+    dev *= dev
+    return dev @ w
 
 
 def variance_information(variance: np.ndarray, noise: np.ndarray) -> np.ndarray:

@@ -41,16 +41,22 @@ class Triangular:
 
     def log_prob(self, o: np.ndarray) -> np.ndarray:
         """log of 2/(high - low) · min((o - low)/(mode - low), (high - o)/(high - mode)), the
-        rising side below the mode and the falling side above it; in float32 for float32 input."""
+        rising side below the mode and the falling side above it; in float32 for float32 input
+        (two temporaries, the rest in place: this runs over (horizon, plans, particles) arrays)."""
         o = np.asarray(o)
-        if o.dtype.kind != "f":
-            o = o.astype(float)
+        shape = o.shape
+        o = np.atleast_1d(o if o.dtype.kind == "f" else o.astype(float))
         ft = o.dtype.type
-        rising = (o - ft(self.low)) * ft(1.0 / (self.mode - self.low))
-        falling = (ft(self.high) - o) * ft(1.0 / (self.high - self.mode))
+        rising = np.subtract(o, ft(self.low))
+        rising *= ft(1.0 / (self.mode - self.low))
+        falling = np.subtract(ft(self.high), o)
+        falling *= ft(1.0 / (self.high - self.mode))
+        logp = np.minimum(rising, falling, out=rising)
+        np.maximum(logp, ft(0.0), out=logp)
         with np.errstate(divide="ignore"):
-            logp = np.log(np.maximum(np.minimum(rising, falling), ft(0.0)))
-        return np.maximum(logp + ft(np.log(2.0 / (self.high - self.low))), ft(self.outside))
+            np.log(logp, out=logp)
+        logp += ft(np.log(2.0 / (self.high - self.low)))
+        return np.maximum(logp, ft(self.outside), out=logp).reshape(shape)
 
 
 @dataclass(frozen=True)

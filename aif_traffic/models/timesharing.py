@@ -124,22 +124,18 @@ class TimesharingModel:
         return Action(acceleration=float(action[0]), steering_rate=float(action[1]), gaze=int(action[2] >= 0.5))
 
     # -- the driver's view ----------------------------------------------------------------------
-    def information(self, ys: np.ndarray, headings: np.ndarray, on_road: np.ndarray) -> np.ndarray:
-        """Epistemic value of looking at (y, θ) with the configured estimator, at on-road steps.
+    def information(self, ys: np.ndarray, headings: np.ndarray) -> np.ndarray:
+        """Epistemic value of an on-road look at (y, θ) with the configured estimator.
 
-        ys, headings: (H, M, P) predicted lateral positions and headings; on_road: (H, M) bool.
-        Returns (H, M) [nats], 0 at off-road steps (the null carries no information).
+        ys, headings: (G, P) predicted lateral positions and headings at the G on-road steps.
+        Returns (G,) [nats].
         """
         weights = np.full(ys.shape[-1], 1.0 / ys.shape[-1])
         if self.estimator == "gaussian":  # closed form: only the particles' variances
             variance = np.stack([particle_variance(ys, weights), particle_variance(headings, weights)], axis=-1)
-            return np.where(on_road, variance_information(variance, self.resolution), 0.0)
-        out = np.zeros(on_road.shape)
-        looks = np.nonzero(on_road)
-        if looks[0].size:
-            values = np.stack([ys[looks], headings[looks]], axis=-1).astype(float)  # (G, P, 2)
-            out[looks] = loo_kde_information(values, weights, self.resolution, n_samples=self.n_planning)
-        return out
+            return variance_information(variance, self.resolution)
+        values = np.stack([ys, headings], axis=-1).astype(float)  # (G, P, 2)
+        return loo_kde_information(values, weights, self.resolution, n_samples=self.n_planning)
 
     def speeds(self, v0: np.ndarray, accelerations: np.ndarray) -> np.ndarray:
         """Speeds of the bicycle's v_{t+1} = max(v_t + a_t dt, 0) for every step at once.
@@ -214,9 +210,16 @@ class TimesharingModel:
         # lane keeping is a preference over the observed position: only at on-road steps.  The
         # planning particles of this stochastic model are equally weighted (systematic draws, never
         # merged), so per-particle preferences are averaged here: log_preference is (M, 1, H).
-        lane = pref.lane_keeping.log_prob(ys).mean(axis=-1) * on_road.T  # (H, M)
-        exits = np.count_nonzero(np.abs(ys) > self.half_width, axis=-1) / p  # share of particles off the lane
-        lane += exits * pref.lane_exit.penalty
+        looks = np.flatnonzero(on_road.T)  # on-road (step, plan) pairs, flat over (H, M)
+        seen_y = ys.reshape(h * m, p)[looks]  # (G, P)
+        lane = np.zeros(h * m)
+        lane[looks] = pref.lane_keeping.log_prob(seen_y).mean(axis=-1)
+        exits = (np.count_nonzero(ys > self.half_width, axis=-1)  # share of particles off the lane
+                 + np.count_nonzero(ys < -self.half_width, axis=-1)) / p
+        lane = lane.reshape(h, m) + exits * pref.lane_exit.penalty
         log_pref = per_plan + lane.T[:, None, :]  # (M, 1, H)
-        epistemic = self.information(ys, ths, on_road.T)
+        epistemic = np.zeros(h * m)
+        if looks.size:
+            epistemic[looks] = self.information(seen_y, ths.reshape(h * m, p)[looks])
+        epistemic = epistemic.reshape(h, m)
         return Rollout(log_preference=log_pref, epistemic=epistemic.T)

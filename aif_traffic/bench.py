@@ -10,6 +10,8 @@ import dataclasses
 import json
 import os
 import platform
+import resource
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -24,6 +26,7 @@ from aif_traffic.scenario import load_scenario
 SCENARIOS = {"occlusion": "occlusion_1c.toml", "timesharing": "timesharing_vts.toml"}
 ESTIMATORS = {"occlusion": ("kde", "exact"), "timesharing": ("gaussian", "kde")}
 MAX_DECISIONS = {"occlusion": None, "timesharing": 60}  # 12 s of a time-sharing run: glances on and off
+MEMORY_SCENARIOS = ("occlusion_1c.toml", "timesharing_vts.toml", "urban_bus_stop.toml")  # highway-env x2, SUMO
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
 
 
@@ -86,6 +89,7 @@ def run_bench(quick: bool = False) -> dict:
         out[model] = result
     if not quick:
         out["throughput"] = {f"{w}_worker{'s' if w > 1 else ''}": batch_throughput(w) for w in (1, 2)}
+        out["memory"] = {Path(f).stem: peak_memory(scenarios_dir() / f) for f in MEMORY_SCENARIOS}
     out["machine"] = {"cpu": _cpu_model(), "python": platform.python_version(), "numpy": np.__version__,
                       "threads": {v: os.environ.get(v, "") for v in THREAD_VARS}}
     return out
@@ -107,6 +111,23 @@ def batch_throughput(workers: int, seeds: int = 6) -> dict:
     return {"runs": len(result.records), "seconds": round(seconds, 2), "runs_per_minute": round(60.0 * len(result.records) / seconds, 1)}
 
 
+def peak_memory(path: Path, seed: int = 0) -> dict:
+    """Peak resident memory of one whole run (world, agent and CSV rows) in a fresh process."""
+    proc = subprocess.run([sys.executable, "-m", "aif_traffic.bench", "--memory", str(path), str(seed)],
+                          capture_output=True, text=True, check=True)
+    result = json.loads(proc.stdout)
+    return {"peak_rss_mb": result["peak_rss_mb"], "steps": result["steps"], "backend": result["backend"]}
+
+
+def _memory_main(path: str, seed: str) -> dict:
+    from aif_traffic.runner import run_scenario
+
+    scenario = load_scenario(path)
+    traj = run_scenario(scenario, seed=int(seed))
+    kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
+    return {"peak_rss_mb": round(kib / 1024.0, 1), "steps": len(traj.rows), "backend": traj.backend}
+
+
 def _cpu_model() -> str:
     try:
         lines = Path("/proc/cpuinfo").read_text().splitlines()
@@ -119,4 +140,8 @@ def _cpu_model() -> str:
 
 
 if __name__ == "__main__":
-    sys.stdout.write(json.dumps(run_bench(quick="--quick" in sys.argv), indent=2) + "\n")
+    if "--memory" in sys.argv:
+        i = sys.argv.index("--memory")
+        sys.stdout.write(json.dumps(_memory_main(sys.argv[i + 1], sys.argv[i + 2])) + "\n")
+    else:
+        sys.stdout.write(json.dumps(run_bench(quick="--quick" in sys.argv), indent=2) + "\n")

@@ -182,7 +182,7 @@ def cmd_bench(args) -> int:
         return 0
     print(f"CPU: {result['machine']['cpu']}, one thread")
     for model, r in result.items():
-        if model in ("machine", "throughput"):
+        if model in ("machine", "throughput", "memory"):
             continue
         s = r["sizes"]
         print(f"{model} ({r['scenario']}, {r['estimator']}): median {r['median_ms']:.1f} ms, p90 {r['p90_ms']:.1f} ms "
@@ -195,6 +195,8 @@ def cmd_bench(args) -> int:
     for name, v in result.get("throughput", {}).items():
         print(f"batch throughput, {name.replace('_', ' ')}: {v['runs']} Scenario 1 runs (10 s) in {v['seconds']:.1f} s = "
               f"{v['runs_per_minute']:.0f} runs per minute")
+    for name, v in result.get("memory", {}).items():
+        print(f"peak memory of one run, {name} ({v['backend']}, {v['steps']} steps): {v['peak_rss_mb']:.0f} MB")
     return 0
 
 

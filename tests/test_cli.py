@@ -75,3 +75,13 @@ def test_bench_json_reports_latency_per_model():
     assert set(occ["variants"]) == {"kde", "exact"}
     assert set(result["timesharing"]["variants"]) == {"gaussian", "kde"}
     assert result["machine"]["threads"]["OMP_NUM_THREADS"] == "1"
+
+
+def test_one_run_stays_under_500_mb():
+    """The issue's memory budget, measured in a fresh process for one whole run."""
+    from aif_traffic.bench import peak_memory
+    from tests.conftest import SCENARIOS
+
+    result = peak_memory(SCENARIOS / "occlusion_1b.toml")
+    assert result["steps"] == 51 and result["backend"] == "highway"
+    assert 50.0 < result["peak_rss_mb"] < 500.0

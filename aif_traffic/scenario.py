@@ -146,6 +146,7 @@ class Planner:
     epistemic_weight: float = spec(1.0, lo=0.0, doc="precision on the epistemic term")
     kde_null: float = spec(-1000.0, doc="placeholder coordinate of a null (unseen) observation")
     kde_bandwidth_floor: float = spec(0.0, lo=0.0, doc="0: drop constant dimensions")
+    noise_beta: float = spec(0.0, lo=0.0, hi=4.0, doc="CEM sampling noise ~ 1/f^beta over the horizon (0 white; iCEM uses 2)")
     compiled: bool = spec(True, doc="numba-compiled rollouts and entropies (false: the pure-numpy reference)")
 
 

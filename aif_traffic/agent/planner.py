@@ -26,10 +26,43 @@ class CEMConfig:
     include_mean: bool = True  # evaluate the current mean as one of the M plans (iCEM)
     keep_elites: bool = True  # previous iteration's elites compete again (iCEM elite reuse)
     cold_fraction: float = 0.25  # share of the first iteration's plans drawn around zero, not the warm start
+    noise_beta: float = 0.0  # exponent of the sampling noise's power spectrum 1/f^β over the horizon (iCEM: 2)
 
     @property
     def n_elites(self) -> int:
         return max(2, int(round(self.elites * self.plans)))
+
+
+def coloured_noise(beta: float, shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarray:
+    """Gaussian noise with power spectrum ∝ 1/f^β along the last axis, unit variance per sample.
+
+    β = 0 is white noise; β = 2 (iCEM's choice) gives smooth, drifting action sequences, so fewer
+    plans cover the slow manoeuvres a driver makes.  Built in the frequency domain: independent
+    Gaussian Fourier coefficients scaled by f^(-β/2) (the lowest frequency stands in for f = 0),
+    transformed back, divided by the resulting standard deviation.  shape: (..., n).
+    """
+    n = shape[-1]
+    if n < 2:
+        return rng.standard_normal(shape)
+    freq = np.fft.rfftfreq(n)
+    freq[0] = freq[1]
+    amplitude = freq ** (-beta / 2.0)
+    k = freq.size
+    real = rng.standard_normal(shape[:-1] + (k,))
+    imag = rng.standard_normal(shape[:-1] + (k,))
+    imag[..., 0] = 0.0  # the mean and (for even n) the Nyquist term are real, with variance 2
+    real[..., 0] *= np.sqrt(2.0)
+    if n % 2 == 0:
+        imag[..., -1] = 0.0
+        real[..., -1] *= np.sqrt(2.0)
+    series = np.fft.irfft((real + 1j * imag) * amplitude, n=n, axis=-1)
+    # Var x_t = (2 a_0² + 4 Σ_mid a_k² + 2 a_Nyquist²) / n²: each complex bin enters twice
+    terms = np.full(k, 4.0)
+    terms[0] = 2.0
+    if n % 2 == 0:
+        terms[-1] = 2.0
+    std = np.sqrt(np.sum(terms * amplitude**2)) / n
+    return series / std
 
 
 @dataclass(frozen=True)
@@ -71,7 +104,10 @@ class CEMPlanner:
         m, h = self.config.plans, self.config.horizon
         plans = np.empty((m, h, self.space.dim))
         if len(self._cont):
-            noise = rng.standard_normal((m, h, len(self._cont)))
+            if self.config.noise_beta > 0.0:  # temporally correlated ("coloured") deviations
+                noise = np.swapaxes(coloured_noise(self.config.noise_beta, (m, len(self._cont), h), rng), 1, 2)
+            else:
+                noise = rng.standard_normal((m, h, len(self._cont)))
             noise *= std
             noise += mean
             np.maximum(noise, self._low[self._cont], out=noise)

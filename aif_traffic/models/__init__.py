@@ -21,7 +21,8 @@ def agent_config(scenario: Scenario) -> AgentConfig:
     return AgentConfig(
         belief_particles=scenario.belief.particles,
         planning_particles=pl.particles,
-        cem=CEMConfig(horizon=int(round(pl.horizon / DT)), plans=pl.plans, elites=pl.elites, iterations=pl.iterations),
+        cem=CEMConfig(horizon=int(round(pl.horizon / DT)), plans=pl.plans, elites=pl.elites, iterations=pl.iterations,
+                      noise_beta=pl.noise_beta),
         epistemic=EpistemicConfig(estimator=pl.epistemic, weight=pl.epistemic_weight, bandwidth_floor=pl.kde_bandwidth_floor,
                                   compiled=use_compiled(pl.compiled)),
     )

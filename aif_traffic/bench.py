@@ -124,8 +124,19 @@ def _memory_main(path: str, seed: str) -> dict:
 
     scenario = load_scenario(path)
     traj = run_scenario(scenario, seed=int(seed))
-    kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
-    return {"peak_rss_mb": round(kib / 1024.0, 1), "steps": len(traj.rows), "backend": traj.backend}
+    return {"peak_rss_mb": round(_peak_rss_kib() / 1024.0, 1), "steps": len(traj.rows), "backend": traj.backend}
+
+
+def _peak_rss_kib() -> int:
+    """This process's peak resident set [KiB]: VmHWM where /proc exists (ru_maxrss would also count
+    the parent's resident memory at the fork that started this process), else ru_maxrss."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1])
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 
 def _cpu_model() -> str:

@@ -83,6 +83,7 @@ def run_bench(quick: bool = False) -> dict:
             s = load_scenario(path, [f"planner.epistemic=\"{est}\""])
             variants[est] = time_decisions(s, max_decisions=MAX_DECISIONS[model])
             if not quick and model == "occlusion":  # the pairwise reference over all planning particles
+                time_decisions(s, merge=False, max_decisions=1)  # warm-up: its first call compiles a kernel
                 variants[f"{est}_unmerged"] = time_decisions(s, merge=False, max_decisions=2)
         result["variants"] = {k: {"median_ms": v["median_ms"], "p90_ms": v["p90_ms"],
                                   "rolled_out_particles": v["rolled_out_particles"]} for k, v in variants.items()}

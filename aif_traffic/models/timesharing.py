@@ -156,8 +156,9 @@ class TimesharingModel:
         the steering angle is a sum of commands and disturbances, so it is formed at once, and the
         heading and the lateral position are running sums of tan δ and sin θ over the horizon.
         x is not needed: no preference and no observation of the driver's model depends on it.
-        Arithmetic in ``self.dtype`` (float32: headings of ~0.05 rad and offsets of ~1 m keep
-        ~1e-8 rad and ~1e-7 m, three orders below the resolution the driver tells apart).
+        Arithmetic in ``self.dtype`` (float32: against float64, errors of ~1e-7 rad and ~1e-6 m
+        for headings of ~0.05 rad and offsets of ~1 m, two orders below the resolution the driver
+        tells apart).
         Returns y, θ: (H, M, P).
         """
         m, h, _ = plans.shape

@@ -131,12 +131,11 @@ def _memory_main(path: str, seed: str) -> dict:
 def _peak_rss_kib() -> int:
     """This process's peak resident set [KiB]: VmHWM where /proc exists (ru_maxrss would also count
     the parent's resident memory at the fork that started this process), else ru_maxrss."""
-    try:
-        for line in Path("/proc/self/status").read_text().splitlines():
-            if line.startswith("VmHWM:"):
-                return int(line.split()[1])
-    except OSError:
-        pass
+    status = Path("/proc/self/status")
+    lines = status.read_text().splitlines() if status.exists() else []
+    for line in lines:
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 

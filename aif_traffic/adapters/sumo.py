@@ -24,7 +24,7 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.records import Action, Observation
-from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
+from aif_traffic.scenario import DT, EGO_LENGTH, Scenario, ScenarioError
 
 EGO = "ego"
 NAN = float("nan")

@@ -1,4 +1,3 @@
-import numpy as np
 import pytest
 
 from aif_traffic.adapters import make_world

@@ -8,12 +8,16 @@ run both and compare them.  Compiled functions are cached on disk next to their 
 
 from __future__ import annotations
 
-import importlib.util
 from typing import Callable, TypeVar
 
 F = TypeVar("F", bound=Callable)
 
-_NUMBA = importlib.util.find_spec("numba") is not None
+try:  # installed is not enough: numba refuses to import beside a numpy release it does not support
+    import numba
+except ImportError:
+    numba = None
+
+_NUMBA = numba is not None
 
 
 def available() -> bool:
@@ -26,16 +30,9 @@ def use_compiled(requested: bool) -> bool:
     return requested and _NUMBA
 
 
-def kernel(fn: F | None = None, *, inline: bool = False):
+def kernel(fn: F) -> F:
     """Compile ``fn`` lazily in nopython mode (first call), cached on disk; without numba, the
-    function is returned as it is and never called by the library (callers check :func:`available`).
-    ``inline``: a helper called from other kernels in their inner loops, inlined into them
-    (a call passing arrays costs reference counting, ~100 ns)."""
-    def wrap(f):
-        if not _NUMBA:
-            return f
-        import numba
-
-        return numba.njit(cache=True, nogil=True, inline="always" if inline else "never")(f)
-
-    return wrap(fn) if fn is not None else wrap
+    function is returned as it is and never called by the library (callers check :func:`available`)."""
+    if not _NUMBA:
+        return fn
+    return numba.njit(cache=True, nogil=True)(fn)

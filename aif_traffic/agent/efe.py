@@ -26,12 +26,10 @@ from typing import Literal
 
 import numpy as np
 
-from aif_traffic.agent.entropy_kernel import kde_entropy_groups, kde_entropy_particles
+from aif_traffic.agent.entropy_kernel import _CONSTANT_RTOL, _LOG_SQRT_2PI, kde_entropy_groups, kde_entropy_particles
 
 EntropyEstimator = Literal["exact", "kde"]
 
-_LOG_SQRT_2PI = 0.5 * np.log(2.0 * np.pi)
-_CONSTANT_RTOL = 1e-9
 _MAX_PAIR_ELEMENTS = 4_000_000
 _LOO_CHUNK = 65_536  # pairwise kernel values per block of the leave-one-out KDE
 

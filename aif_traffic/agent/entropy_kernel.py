@@ -13,10 +13,10 @@ import numpy as np
 from aif_traffic.compiled import kernel
 
 _LOG_SQRT_2PI = 0.5 * np.log(2.0 * np.pi)
-_CONSTANT_RTOL = 1e-9
+_CONSTANT_RTOL = 1e-9  # a dimension whose spread is below this (relative) is constant: dropped (both KDE forms)
 
 
-@kernel(inline=True)
+@kernel
 def _group_entropy(values, w, scales, floor, sigma, inv_bw, kept, density):
     """KDE entropy of one group: values (U, d), weights (U,) (0 for padding), scales (d + 1,)
     Scott's factor n^(-1/(dims + 4)) per number of kept dimensions; the rest are scratch buffers.
@@ -85,7 +85,7 @@ def _scott_scales(n, d):
     return out
 
 
-@kernel(inline=True)
+@kernel
 def _same_as(values, previous, u, d):
     """Whether the first u rows of two (U, d) buffers hold the same values."""
     for i in range(u):
@@ -137,7 +137,7 @@ def kde_entropy_groups(values, w, n, floor):
     return out
 
 
-@kernel(inline=True)
+@kernel
 def _same_weights(a, b):
     for i in range(a.shape[0]):
         if a[i] != b[i]:

@@ -181,7 +181,7 @@ class OcclusionModel:
         seen = visible & present
         px = np.where(seen, pos[..., 0], self.null)
         py = np.where(seen, pos[..., 1], self.null)
-        per_site = np.stack([visible.astype(float), px, py], axis=-1)  # (..., P, K, 3)
+        per_site = np.stack([visible.astype(float), px, py], axis=-1)  # (..., K, 3)
         flat = per_site.reshape(*per_site.shape[:-2], 3 * self.n_sites)
         return np.concatenate([flat, conflict[..., None].astype(float)], axis=-1)
 

@@ -200,7 +200,7 @@ class TimesharingModel:
         accs = (speeds - entering) / self.dt
         # common random numbers: every plan meets the same disturbances, so plans are compared on
         # their own merits rather than on their luck (each rollout is still a sample of the model)
-        noise = self.noise * rng.standard_normal((h, 1, p))[:, 0, :]
+        noise = self.noise * rng.standard_normal((h, p))
         ys, ths = self.lateral_paths(particles, plans, entering, noise)  # (H, M, P)
         on_road = plans[:, :, 2] >= 0.5  # (M, H)
         pref = self.preferences

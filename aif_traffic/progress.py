@@ -1,0 +1,129 @@
+"""Progress of the CLI's long commands (batch, reproduce, animate, bench) on stderr, with tqdm.
+
+The CLI layer only: library functions take a callback (``progress(done, total)`` and the like)
+and never print; the command line turns the callback into one of these.
+
+* On a terminal: a tqdm bar, redrawn in place (``\\r``) at most every :data:`TTY_INTERVAL` s.
+* Anywhere else (a log file, a pipe, CI): whole lines, ``\\n``-terminated and without ``\\r``,
+  in tqdm's own format (``tqdm.format_meter``) -- the first at the start, then at most one every
+  :data:`LINE_INTERVAL` s, and a final one when the work ends.
+
+Use it as a context manager::
+
+    with progress_bar(total=len(specs), desc="batch", unit="run") as bar:
+        run_batch(..., progress=lambda done, failed, total, eta: bar.set(done, failed=failed))
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import IO, Any, Callable
+
+from tqdm import tqdm
+
+LINE_INTERVAL = 5.0  # [s] at least this long between two plain progress lines (not a terminal)
+TTY_INTERVAL = 0.1  # [s] tqdm's mininterval on a terminal
+
+
+def _is_tty(stream: IO[str]) -> bool:
+    isatty = getattr(stream, "isatty", None)
+    try:
+        return bool(isatty and isatty())
+    except ValueError:  # a closed stream
+        return False
+
+
+def _postfix_text(postfix: dict[str, Any]) -> str:
+    return ", ".join(f"{k}={v}" for k, v in postfix.items())
+
+
+class BarProgress:
+    """A tqdm bar on a terminal; :meth:`set` moves it to an absolute count."""
+
+    def __init__(self, total: int, desc: str, unit: str, stream: IO[str]):
+        self.bar = tqdm(total=total, desc=desc, unit=unit, file=stream, mininterval=TTY_INTERVAL,
+                        dynamic_ncols=True, leave=True, ascii=None)
+
+    def set(self, done: int, total: int | None = None, **postfix: Any) -> None:
+        """``done`` of ``total`` (unchanged when None) finished; ``postfix`` shown after the bar."""
+        if total is not None and total != self.bar.total:
+            self.bar.total = total
+        if postfix:
+            self.bar.set_postfix_str(_postfix_text(postfix), refresh=False)
+        self.bar.update(done - self.bar.n)  # tqdm redraws at most every mininterval
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+class LineProgress:
+    """Plain lines (no ``\\r``) for a stream that is not a terminal: the first when it starts, then
+    at most one every ``interval`` s, and a last one at :meth:`close` unless the last line written
+    already showed the final state."""
+
+    def __init__(self, total: int, desc: str, unit: str, stream: IO[str], interval: float = LINE_INTERVAL,
+                 clock: Callable[[], float] = time.monotonic):
+        self.total, self.desc, self.unit, self.stream = total, desc, unit, stream
+        self.interval, self.clock = interval, clock
+        self.start = clock()
+        self.done, self.postfix = 0, ""
+        self.last_line: float | None = None  # clock time of the last line written
+        self.written_state: tuple | None = None
+        self._write()
+
+    def _line(self) -> str:
+        return tqdm.format_meter(self.done, self.total, self.clock() - self.start, prefix=self.desc,
+                                 unit=self.unit, postfix=self.postfix or None, ascii=True, ncols=0)
+
+    def _write(self) -> None:
+        self.stream.write(self._line().replace("\r", "") + "\n")
+        self.stream.flush()
+        self.last_line = self.clock()
+        self.written_state = (self.done, self.total, self.postfix)
+
+    def set(self, done: int, total: int | None = None, **postfix: Any) -> None:
+        """``done`` of ``total`` (unchanged when None) finished; ``postfix`` shown after the counts.
+        A line is written only when ``interval`` s have passed since the last one."""
+        self.done = done
+        self.total = self.total if total is None else total
+        if postfix:
+            self.postfix = _postfix_text(postfix)
+        if self.last_line is None or self.clock() - self.last_line >= self.interval:
+            self._write()
+
+    def close(self) -> None:
+        if self.written_state != (self.done, self.total, self.postfix):
+            self._write()
+
+
+class NoProgress:
+    """``--quiet``: nothing written."""
+
+    def set(self, done: int, total: int | None = None, **postfix: Any) -> None:
+        """Ignored."""
+        del done, total, postfix
+
+    def close(self) -> None:
+        """Nothing to close."""
+
+
+class progress_bar:  # noqa: N801 - used like a function: ``with progress_bar(...) as bar``
+    """The progress display for ``stream`` (default ``sys.stderr``): a :class:`BarProgress` on a
+    terminal, a :class:`LineProgress` otherwise, a :class:`NoProgress` when not ``enabled``."""
+
+    def __init__(self, total: int, desc: str, unit: str = "it", stream: IO[str] | None = None,
+                 enabled: bool = True, interval: float = LINE_INTERVAL):
+        stream = sys.stderr if stream is None else stream
+        if not enabled:
+            self.display: BarProgress | LineProgress | NoProgress = NoProgress()
+        elif _is_tty(stream):
+            self.display = BarProgress(total, desc, unit, stream)
+        else:
+            self.display = LineProgress(total, desc, unit, stream, interval)
+
+    def __enter__(self):
+        return self.display
+
+    def __exit__(self, *exc) -> None:
+        self.display.close()

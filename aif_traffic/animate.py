@@ -14,9 +14,9 @@ Pillow writer; MP4 through ffmpeg where it is installed.
 
 from __future__ import annotations
 
-import json
 import shutil
 from pathlib import Path
+from typing import Callable
 
 import matplotlib
 
@@ -27,34 +27,14 @@ from matplotlib import animation  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
 from aif_traffic import geometry, io  # noqa: E402
+from aif_traffic.io import read_sidecar  # noqa: E402
 from aif_traffic.kinds import kind_of  # noqa: E402
 from aif_traffic.plots import draw_layout  # noqa: E402
-from aif_traffic.scenario import EGO_LENGTH, EGO_WIDTH, ScenarioError, read_text_file, scenario_from_dict  # noqa: E402
+from aif_traffic.scenario import EGO_LENGTH, EGO_WIDTH, ScenarioError, scenario_from_dict  # noqa: E402
 
 
 LANE_WINDOW = (-15.0, 35.0)  # x extent around the ego of the Scenario 1 and 2 views [m]
 TRAFFIC_WINDOW = (-25.0, 60.0)  # of the traffic view [m]: 25 m behind, 60 m ahead
-
-
-def read_sidecar(csv_path: str | Path) -> dict:
-    """The JSON sidecar beside a trajectory CSV, with the run's scenario as a table (a one-line
-    :class:`ScenarioError` naming the file otherwise)."""
-    csv_path = Path(csv_path)
-    side = csv_path.with_suffix(".json")
-    if not csv_path.is_file():
-        raise ScenarioError(str(csv_path), "", "an existing trajectory CSV")
-    if not side.is_file():
-        raise ScenarioError(str(side), "", "the run's JSON sidecar next to its CSV")
-    text = read_text_file(side, "the run's JSON sidecar")
-    try:
-        sidecar = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise ScenarioError(str(side), "", f"a JSON sidecar ({err})") from None
-    except RecursionError:
-        raise ScenarioError(str(side), "", "a JSON sidecar", found="too deep nesting") from None
-    if not isinstance(sidecar, dict) or not isinstance(sidecar.get("scenario"), dict):
-        raise ScenarioError(str(side), "scenario", "a JSON object with the run's scenario as a table")
-    return sidecar
 
 
 def load_run(csv_path: str | Path):
@@ -82,9 +62,11 @@ def _sight_lines(scenario, x: float, y: float):
 
 
 def animate_run(csv_path: str | Path, out: str | Path, fps: int = 5,
-                window: tuple[float, float] | None = None) -> Path:
+                window: tuple[float, float] | None = None,
+                progress: Callable[[int, int], None] | None = None) -> Path:
     """Write the animation of one run; returns the file.  ``window``: x extent around the ego [m]
-    (default :data:`LANE_WINDOW`, or :data:`TRAFFIC_WINDOW` for the traffic view)."""
+    (default :data:`LANE_WINDOW`, or :data:`TRAFFIC_WINDOW` for the traffic view); ``progress(done,
+    frames)`` is called before the first frame and after each one."""
     out = Path(out)
     if not (isinstance(fps, int) and 1 <= fps <= 60):
         raise ScenarioError("--fps", "", "frames per second, an integer in [1, 60]", fps)
@@ -97,7 +79,7 @@ def animate_run(csv_path: str | Path, out: str | Path, fps: int = 5,
         fig, frame, dpi = _traffic_figure(csv_path, scenario, d, window or TRAFFIC_WINDOW)
     else:
         fig, frame, dpi = _lane_figure(scenario, d, window or LANE_WINDOW)
-    return _save(fig, frame, len(d["t"]), out, fps, dpi)
+    return _save(fig, frame, len(d["t"]), out, fps, dpi, progress)
 
 
 def _side_panels(fig, cells, kind, d: dict, band: bool, font: float = 7.0, titles: bool = False) -> list:
@@ -214,17 +196,23 @@ def _lane_figure(scenario, d: dict, window: tuple[float, float]):
     return fig, frame, 70
 
 
-def _save(fig, frame, frames: int, out: Path, fps: int, dpi: int) -> Path:
+def _save(fig, frame, frames: int, out: Path, fps: int, dpi: int,
+          progress: Callable[[int, int], None] | None = None) -> Path:
     """Render ``frames`` frames of ``frame(i)`` to ``out`` (GIF or MP4) at ``dpi``, atomically
-    (each frame drawn once: ``FuncAnimation`` draws every frame twice on a non-interactive canvas)."""
+    (each frame drawn once: ``FuncAnimation`` draws every frame twice on a non-interactive canvas);
+    ``progress(done, frames)`` before the first frame and after each."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.stem}.part{out.suffix}")
     writer = animation.PillowWriter(fps=fps) if out.suffix.lower() == ".gif" else animation.FFMpegWriter(fps=fps)
     try:
         with writer.saving(fig, str(tmp), dpi):
+            if progress:
+                progress(0, frames)
             for i in range(frames):
                 frame(i)
                 writer.grab_frame()
+                if progress:
+                    progress(i + 1, frames)
     finally:
         plt.close(fig)
     tmp.replace(out)  # atomic: a reader sees the old animation or the whole new one

@@ -15,6 +15,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -70,9 +71,29 @@ def time_decisions(scenario, seed: int = 0, merge: bool = True, max_decisions: i
     }
 
 
-def run_bench(quick: bool = False) -> dict:
+def bench_sections(quick: bool = False) -> list[str]:
+    """The parts of :func:`run_bench` in the order it times them (its progress counts these)."""
+    kinds = [model for model in KINDS if model != "traffic"]
+    slow = [f"throughput, {w} worker{'s' if w > 1 else ''}" for w in (1, 2)] + [
+        f"memory, {Path(f).stem}" for f in MEMORY_SCENARIOS]
+    return kinds + ["contingency", "traffic"] + ([] if quick else slow)
+
+
+def run_bench(quick: bool = False, progress: Callable[[int, int, str], None] | None = None) -> dict:
     """Latency per model at the defaults, for both entropy estimators, and (unless ``quick``) the
-    unmerged reference that rolls out every planning particle and compares them pairwise."""
+    unmerged reference that rolls out every planning particle and compares them pairwise.
+    ``progress(done, total, section)`` after each of :func:`bench_sections` (and once before)."""
+    sections = bench_sections(quick)
+    done = 0
+
+    def tick() -> None:
+        nonlocal done
+        done += 1
+        if progress:
+            progress(done, len(sections), sections[done - 1])
+
+    if progress:
+        progress(0, len(sections), "")
     out: dict = {}
     for model, kind in KINDS.items():  # each kind's shipped scenario, estimators and decision count
         if model == "traffic":
@@ -92,11 +113,20 @@ def run_bench(quick: bool = False) -> dict:
         result["variants"] = {k: {"median_ms": v["median_ms"], "p90_ms": v["p90_ms"],
                                   "rolled_out_particles": v["rolled_out_particles"]} for k, v in variants.items()}
         out[model] = result
+        tick()
     out["contingency"] = contingency_bench()
+    tick()
     out["traffic"] = traffic_bench()
+    tick()
     if not quick:
-        out["throughput"] = {f"{w}_worker{'s' if w > 1 else ''}": batch_throughput(w) for w in (1, 2)}
-        out["memory"] = {Path(f).stem: peak_memory(scenarios_dir() / f) for f in MEMORY_SCENARIOS}
+        out["throughput"] = {}
+        for w in (1, 2):
+            out["throughput"][f"{w}_worker{'s' if w > 1 else ''}"] = batch_throughput(w)
+            tick()
+        out["memory"] = {}
+        for f in MEMORY_SCENARIOS:
+            out["memory"][Path(f).stem] = peak_memory(scenarios_dir() / f)
+            tick()
     out["machine"] = {"cpu": _cpu_model(), "python": platform.python_version(), "numpy": np.__version__,
                       "threads": {v: os.environ.get(v, "") for v in THREAD_VARS}}
     return out
@@ -231,9 +261,18 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+PROGRESS_PREFIX = "aif-traffic-bench-progress "  # a stderr line of the child: "<prefix><done> <total> <section>"
+
+
+def _report_progress(done: int, total: int, section: str) -> None:
+    """The child's progress, one stderr line per section, for ``aif-traffic bench`` to draw."""
+    sys.stderr.write(f"{PROGRESS_PREFIX}{done} {total} {section}\n")
+    sys.stderr.flush()
+
+
 if __name__ == "__main__":
     if "--memory" in sys.argv:
         i = sys.argv.index("--memory")
         sys.stdout.write(json.dumps(_memory_main(sys.argv[i + 1], sys.argv[i + 2])) + "\n")
     else:
-        sys.stdout.write(json.dumps(run_bench(quick="--quick" in sys.argv), indent=2) + "\n")
+        sys.stdout.write(json.dumps(run_bench(quick="--quick" in sys.argv, progress=_report_progress), indent=2) + "\n")

@@ -62,15 +62,6 @@ SEED = _int_in(0, MAX_SEED, "a seed")
 WORKERS = _int_in(1, 1024, "a number of processes")
 
 
-def _progress(done: int, total: int) -> None:
-    width = 30
-    filled = int(width * done / total)
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs")
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
-
-
 def cmd_run(args) -> int:
     from aif_traffic.runner import output_path, run_scenario
 
@@ -113,9 +104,13 @@ def _run_rendered(scenario, seed: int, args):
 def cmd_animate(args) -> int:
     from aif_traffic.animate import animate_run
 
+    from aif_traffic.progress import progress_bar
+
     out = args.out or str(Path(args.run).with_suffix(".gif"))
     _writable_file(out, "--out")
-    print(animate_run(args.run, out, fps=args.fps))
+    with progress_bar(None, "animate", unit="frame") as bar:
+        path = animate_run(args.run, out, fps=args.fps, progress=lambda done, total: bar.set(done, total))
+    print(path)
     return 0
 
 
@@ -163,16 +158,22 @@ def cmd_epistemic_map(args) -> int:
 
 def cmd_reproduce(args) -> int:
     from aif_traffic import io
+    from aif_traffic.progress import progress_bar
     from aif_traffic.reproduce import reproduce
     from aif_traffic.resources import SCENARIOS
 
-    scen_dir = Path(args.scenarios) if args.scenarios else SCENARIOS
+    option, folder = "--scenario-dir", args.scenario_dir
+    if args.scenarios_deprecated is not None:
+        log.warning("reproduce --scenarios is deprecated: use --scenario-dir")
+        option, folder = "--scenarios", folder or args.scenarios_deprecated
+    scen_dir = Path(folder) if folder else SCENARIOS
     if not scen_dir.is_dir():
-        raise ScenarioError("--scenarios", "", "a folder of scenario files", found=f"{scen_dir}, which is not a folder")
+        raise ScenarioError(option, "", "a folder of scenario files", found=f"{scen_dir}, which is not a folder")
     io.output_dir(args.out)
     parts = {"1": (1,), "2": (2,), "all": (1, 2)}[args.scenario]
-    result = reproduce(scen_dir, Path(args.out), quick=args.quick, workers=args.workers or os.cpu_count() or 1,
-                       progress=None if args.quiet else _progress, parts=parts, seeds=args.seeds)
+    with progress_bar(None, "reproduce", unit="run", enabled=not args.quiet) as bar:
+        result = reproduce(scen_dir, Path(args.out), quick=args.quick, workers=args.workers or os.cpu_count() or 1,
+                           progress=lambda done, total: bar.set(done, total), parts=parts, seeds=args.seeds)
     for f in result["figures"]:
         print(f)
     print(result["summary"])
@@ -180,18 +181,9 @@ def cmd_reproduce(args) -> int:
     return 0
 
 
-def _batch_progress(done: int, failed: int, total: int, eta: float) -> None:
-    width = 30
-    filled = int(width * done / max(total, 1))
-    eta_text = "--" if eta != eta else f"{eta:5.0f} s"
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs, {failed} failed, ETA {eta_text}")
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
-
-
 def cmd_batch(args) -> int:
     from aif_traffic.batch import expand, parse_grid, parse_seeds, run_batch
+    from aif_traffic.progress import progress_bar
 
     if args.quiet:
         logging.getLogger("aif_traffic").setLevel(logging.INFO)
@@ -203,14 +195,25 @@ def cmd_batch(args) -> int:
         require("sumo")
     if args.engine == "dask":
         require("dask")
-    result = run_batch(specs, args.out, workers=args.workers or os.cpu_count() or 1, engine=args.engine,
-                       scheduler=args.scheduler, progress=None if args.quiet else _batch_progress)
+    with progress_bar(len(specs), "batch", unit="run", enabled=not args.quiet) as bar:
+        result = run_batch(specs, args.out, workers=args.workers or os.cpu_count() or 1, engine=args.engine,
+                           scheduler=args.scheduler,
+                           progress=lambda done, failed, total, eta: bar.set(done, total, failed=failed))
     failed = result.failed
     print(f"{len(result.records)} runs, {len(failed)} failed: {result.runs_csv}")
     for r in failed:
         grid = " ".join(f"{k}={v}" for k, v in r.spec.grid)
         print(f"  failed: {r.spec.name} seed {r.spec.seed} {grid}: {r.error}")
     return 1 if failed else 0
+
+
+def cmd_export_fcd(args) -> int:
+    from aif_traffic.fcd import export_fcd
+
+    if args.out:
+        _writable_file(args.out, "--out")
+    print(export_fcd(args.run, args.out))
+    return 0
 
 
 def cmd_list(args) -> int:
@@ -255,11 +258,11 @@ def cmd_bench(args) -> int:
     for var in THREAD_VARS:
         env[var] = "1"
     cmd = [sys.executable, "-m", "aif_traffic.bench"] + (["--quick"] if args.quick else [])
-    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    if proc.returncode != 0:
-        sys.stderr.write(proc.stderr)
-        return proc.returncode
-    result = json.loads(proc.stdout)
+    status, stdout, stderr = _bench_child(cmd, env)
+    if status != 0:
+        sys.stderr.write(stderr)
+        return status
+    result = json.loads(stdout)
     if args.json:
         print(json.dumps(result, indent=2))
         return 0
@@ -286,87 +289,143 @@ def cmd_bench(args) -> int:
     return 0
 
 
+def _bench_child(cmd: list[str], env: dict[str, str]) -> tuple[int, str, str]:
+    """Run the benchmark's child process, drawing its progress lines (``bench.PROGRESS_PREFIX``) as
+    a progress bar; returns (exit status, its stdout, the rest of its stderr)."""
+    import threading
+
+    from aif_traffic.bench import PROGRESS_PREFIX, bench_sections
+    from aif_traffic.progress import progress_bar
+
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    stdout: list[str] = []
+    reader = threading.Thread(target=lambda: stdout.append(proc.stdout.read()), daemon=True)
+    reader.start()
+    other = []
+    with progress_bar(len(bench_sections("--quick" in cmd)), "bench", unit="part") as bar:
+        for line in proc.stderr:
+            if line.startswith(PROGRESS_PREFIX):
+                fields = line[len(PROGRESS_PREFIX):].rstrip("\n").split(" ", 2)
+                finished = {"finished": fields[2]} if len(fields) > 2 and fields[2] else {}
+                bar.set(int(fields[0]), int(fields[1]), **finished)
+            else:
+                other.append(line)
+    status = proc.wait()
+    reader.join()
+    return status, "".join(stdout), "".join(other)
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """argparse's help with each option's default, except the defaults that say nothing (None,
+    False, an empty list: the help says what happens then)."""
+
+    def _get_help_string(self, action):
+        default = action.default
+        if default is None or default is False or (isinstance(default, list) and not default):
+            return action.help
+        return super()._get_help_string(action)
+
+
+DEPRECATED = {"--scenarios": "--scenario-dir"}  # reproduce's hidden old names -> the new ones
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = OneLineParser(prog="aif-traffic", description=__doc__.splitlines()[0])
-    p.add_argument("-v", "--verbose", action="store_true", help="log progress (INFO) and tracebacks of errors")
-    p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
-    sub = p.add_subparsers(dest="command", required=True)
+    p = OneLineParser(prog="aif-traffic", description=__doc__.splitlines()[0], formatter_class=HelpFormatter)
+    p.add_argument("-v", "--verbose", action="store_true", help="log progress (INFO) and tracebacks of errors "
+                   "(before or after the command)")
+    p.add_argument("--version", action="version", version=f"%(prog)s {_version()}", help="print the version and exit")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def add_set(q):
         q.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                       help="override a scenario key, e.g. --set belief.p_pedestrian=0.05")
+                       help="override a scenario key, e.g. --set belief.p_pedestrian=0.05 (repeatable)")
 
+    backends = ["highway", "sumo"]
     q = sub.add_parser("run", help="run one scenario → trajectory CSV + JSON sidecar")
     q.add_argument("scenario", help="a scenario file or the name of a shipped scenario (aif-traffic list)")
-    q.add_argument("--backend", choices=["highway", "sumo"], default=None)
-    q.add_argument("--seed", type=SEED, default=None)
+    q.add_argument("--backend", choices=backends, default=None, help="simulator (default: the scenario's world.backend)")
+    q.add_argument("--seed", type=SEED, default=None, help="random seed (default: the scenario's seed)")
     add_set(q)
-    q.add_argument("--out", default="out")
+    q.add_argument("--out", default="out", help="output folder: OUT/<scenario>/<backend>/seed<k>.csv and .json")
     q.add_argument("--render", action="store_true", help="also save highway-env's own frames as a GIF")
     q.set_defaults(func=cmd_run)
 
     q = sub.add_parser("animate", help="a run as a top-down animation with the belief beside it")
-    q.add_argument("run", metavar="RUN.csv")
-    q.add_argument("--out", default=None, help="run.gif (default) or run.mp4 (needs ffmpeg)")
-    q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5)
+    q.add_argument("run", metavar="RUN.csv", help="a trajectory CSV with its JSON sidecar beside it")
+    q.add_argument("--out", default=None, help="RUN.gif (default) or a .mp4 (needs ffmpeg)")
+    q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5, help="frames per second")
     q.set_defaults(func=cmd_animate)
 
     q = sub.add_parser("plot", help="plot trajectory CSVs")
-    q.add_argument("runs", nargs="+")
-    q.add_argument("--out", default=None)
+    q.add_argument("runs", nargs="+", metavar="RUN.csv", help="trajectory CSVs (several: drawn together)")
+    q.add_argument("--out", default=None, help="image file, its format from the suffix (default: the first RUN.png)")
     q.set_defaults(func=cmd_plot)
 
     q = sub.add_parser("epistemic-map", help="the paper's Fig. 7: epistemic value over ego positions")
-    q.add_argument("scenario")
-    q.add_argument("--out", default=None)
+    q.add_argument("scenario", help="an occlusion (Scenario 1) scenario file or shipped name")
+    q.add_argument("--out", default=None, help="image file (default: <scenario>_epistemic_map.png)")
     q.add_argument("--step", type=_positive_float("a grid spacing [m]"), default=0.5, help="grid spacing along x [m]")
     add_set(q)
     q.set_defaults(func=cmd_epistemic_map)
 
     q = sub.add_parser("reproduce", help="the paper's simulations, figures and metric tables")
     q.add_argument("--quick", action="store_true", help="3 seeds per simulation instead of 10, a 3 x 3 heatmap")
-    q.add_argument("--scenario", choices=["1", "2", "all"], default="all")
+    q.add_argument("--scenario", choices=["1", "2", "all"], default="all",
+                   help="which of the paper's scenarios: 1 (sims 1a-1d), 2 (sims 2a, 2b) or all")
     q.add_argument("--seeds", type=_int_in(1, 1000, "seeds per simulation"), default=None,
                    help="seeds per simulation (overrides --quick's 3)")
-    q.add_argument("--out", default="out")
-    q.add_argument("--scenarios", default=None, help="folder of the paper's scenario files (default: the shipped ones)")
-    q.add_argument("--workers", type=WORKERS, default=None)
+    q.add_argument("--out", default="out", help="output folder for the runs, figures/ and summary.md")
+    q.add_argument("--scenario-dir", default=None, metavar="DIR",
+                   help="folder of the paper's scenario files (default: the shipped ones)")
+    q.add_argument("--scenarios", dest="scenarios_deprecated", default=None, help=argparse.SUPPRESS)
+    q.add_argument("--workers", type=WORKERS, default=None, help="processes (default: CPU count)")
     q.add_argument("--quiet", action="store_true", help="no progress bar")
     q.set_defaults(func=cmd_reproduce)
 
     q = sub.add_parser("batch", help="scenarios x seeds x grid values; resumes; local processes or Dask")
-    q.add_argument("scenarios", nargs="+")
-    q.add_argument("--seeds", default="0", help="0-9, 3 or 0,2,5")
+    q.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario files or shipped names")
+    q.add_argument("--seeds", default="0", help="seeds: a range 0-9, one seed 3 or a list 0,2,5")
     q.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2",
-                   help="a scenario key and its values, e.g. --grid preferences.gaze_on_road=-5,-7,-10")
+                   help="a scenario key and its values, e.g. --grid preferences.gaze_on_road=-5,-7,-10 (repeatable)")
     add_set(q)
-    q.add_argument("--backend", choices=["highway", "sumo"], default=None)
+    q.add_argument("--backend", choices=backends, default=None, help="simulator (default: each scenario's world.backend)")
     q.add_argument("--workers", type=WORKERS, default=None, help="processes (default: CPU count)")
-    q.add_argument("--engine", choices=["local", "dask"], default="local")
+    q.add_argument("--engine", choices=["local", "dask"], default="local", help="local processes or a Dask cluster")
     q.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)")
-    q.add_argument("--out", default="out")
+    q.add_argument("--out", default="out", help="output folder: runs under it and OUT/runs.csv")
     q.add_argument("--quiet", action="store_true", help="no progress bar (logs only)")
     q.set_defaults(func=cmd_batch)
+
+    q = sub.add_parser("export-fcd", help="a run as SUMO fcd-output XML (ego and recorded road users)")
+    q.add_argument("run", metavar="RUN.csv", help="a trajectory CSV with its JSON sidecar (and RUN.road_users.csv)")
+    q.add_argument("--out", default=None, help="XML file (default: RUN.fcd.xml beside the CSV)")
+    q.set_defaults(func=cmd_export_fcd)
 
     q = sub.add_parser("list", help="the scenarios shipped with the package (run them by name)")
     q.set_defaults(func=cmd_list)
 
     q = sub.add_parser("validate", help="check scenario files (and a SUMO scenario's files against its network) "
                        "without running them")
-    q.add_argument("scenarios", nargs="+")
-    q.add_argument("--backend", choices=["highway", "sumo"], default=None, help="check for this backend (default: "
+    q.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario files or shipped names")
+    q.add_argument("--backend", choices=backends, default=None, help="check for this backend (default: "
                    "the scenario's world.backend)")
     add_set(q)
     q.set_defaults(func=cmd_validate)
 
     q = sub.add_parser("schema", help="the scenario format as a JSON Schema (for editors)")
-    q.add_argument("--out", default=None)
+    q.add_argument("--out", default=None, help="JSON file (default: print to stdout)")
     q.set_defaults(func=cmd_schema)
 
     q = sub.add_parser("bench", help="decision latency at the default sizes (one thread)")
-    q.add_argument("--json", action="store_true")
-    q.add_argument("--quick", action="store_true", help="skip the slow unmerged pairwise reference")
+    q.add_argument("--json", action="store_true", help="print the results as one JSON object")
+    q.add_argument("--quick", action="store_true", help="skip the slow unmerged pairwise reference, the batch "
+                   "throughput and the memory runs")
     q.set_defaults(func=cmd_bench)
+
+    for q in sub.choices.values():  # every command: defaults shown, -v after the command too
+        q.formatter_class = HelpFormatter
+        q.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS,
+                       help="log progress (INFO) and tracebacks of errors")
     return p
 
 

@@ -165,3 +165,26 @@ def strict_json(value: Any) -> Any:
 def write_json(path: str | Path, data: dict) -> Path:
     """Strict JSON (NaN and inf written as null, never as the non-standard NaN), atomically."""
     return atomic_write_text(path, json.dumps(strict_json(data), indent=2, sort_keys=True, allow_nan=False) + "\n")
+
+
+def read_sidecar(csv_path: str | Path) -> dict:
+    """The JSON sidecar beside a trajectory CSV, with the run's scenario as a table (a one-line
+    :class:`ScenarioError` naming the file otherwise)."""
+    from aif_traffic.scenario import ScenarioError, read_text_file
+
+    csv_path = Path(csv_path)
+    side = csv_path.with_suffix(".json")
+    if not csv_path.is_file():
+        raise ScenarioError(str(csv_path), "", "an existing trajectory CSV")
+    if not side.is_file():
+        raise ScenarioError(str(side), "", "the run's JSON sidecar next to its CSV")
+    text = read_text_file(side, "the run's JSON sidecar")
+    try:
+        sidecar = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise ScenarioError(str(side), "", f"a JSON sidecar ({err})") from None
+    except RecursionError:
+        raise ScenarioError(str(side), "", "a JSON sidecar", found="too deep nesting") from None
+    if not isinstance(sidecar, dict) or not isinstance(sidecar.get("scenario"), dict):
+        raise ScenarioError(str(side), "scenario", "a JSON object with the run's scenario as a table")
+    return sidecar

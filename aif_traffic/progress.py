@@ -41,7 +41,7 @@ def _postfix_text(postfix: dict[str, Any]) -> str:
 class BarProgress:
     """A tqdm bar on a terminal; :meth:`set` moves it to an absolute count."""
 
-    def __init__(self, total: int, desc: str, unit: str, stream: IO[str]):
+    def __init__(self, total: int | None, desc: str, unit: str, stream: IO[str]):
         self.bar = tqdm(total=total, desc=desc, unit=unit, file=stream, mininterval=TTY_INTERVAL,
                         dynamic_ncols=True, leave=True, ascii=None)
 
@@ -62,7 +62,7 @@ class LineProgress:
     at most one every ``interval`` s, and a last one at :meth:`close` unless the last line written
     already showed the final state."""
 
-    def __init__(self, total: int, desc: str, unit: str, stream: IO[str], interval: float = LINE_INTERVAL,
+    def __init__(self, total: int | None, desc: str, unit: str, stream: IO[str], interval: float = LINE_INTERVAL,
                  clock: Callable[[], float] = time.monotonic):
         self.total, self.desc, self.unit, self.stream = total, desc, unit, stream
         self.interval, self.clock = interval, clock
@@ -112,7 +112,7 @@ class progress_bar:  # noqa: N801 - used like a function: ``with progress_bar(..
     """The progress display for ``stream`` (default ``sys.stderr``): a :class:`BarProgress` on a
     terminal, a :class:`LineProgress` otherwise, a :class:`NoProgress` when not ``enabled``."""
 
-    def __init__(self, total: int, desc: str, unit: str = "it", stream: IO[str] | None = None,
+    def __init__(self, total: int | None, desc: str, unit: str = "it", stream: IO[str] | None = None,
                  enabled: bool = True, interval: float = LINE_INTERVAL):
         stream = sys.stderr if stream is None else stream
         if not enabled:

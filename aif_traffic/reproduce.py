@@ -64,9 +64,12 @@ def _run(job: Job) -> tuple[str, int, str, dict]:
 
 def run_jobs(jobs: list[Job], workers: int, progress: Callable[[int, int], None] | None = None,
              done: int = 0, total: int | None = None) -> dict[str, list]:
-    """Run jobs in a process pool; {key: [(seed, csv, metrics)]} in job order."""
+    """Run jobs in a process pool; {key: [(seed, csv, metrics)]} in job order.  ``progress(done,
+    total)`` before the first job ends and after each."""
     out: dict[str, list] = {}
     total = total or len(jobs)
+    if progress:
+        progress(done, total)
     with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
         for key, seed, csv, metrics in pool.map(_run, jobs):
             out.setdefault(key, []).append((seed, csv, metrics))

@@ -170,8 +170,8 @@ OPTIONS = [
     ("animate_fps_negative", lambda d: ["animate", "run.csv", "--fps", "-5"], "--fps"),
     ("animate_fps_word", lambda d: ["animate", "run.csv", "--fps", "fast"], "--fps"),
     ("reproduce_out_a_file", lambda d: ["reproduce", "--quick", "--out", _file(d)], "--out"),
-    ("reproduce_scenarios_missing", lambda d: ["reproduce", "--scenarios", str(d / "none"), "--out", str(d)],
-     "--scenarios"),
+    ("reproduce_scenarios_missing", lambda d: ["reproduce", "--scenario-dir", str(d / "none"), "--out", str(d)],
+     "--scenario-dir"),
     ("reproduce_workers_zero", lambda d: ["reproduce", "--workers", "0"], "--workers"),
     ("reproduce_seeds_zero", lambda d: ["reproduce", "--seeds", "0"], "--seeds"),
     ("unknown_command", lambda d: ["fly"], "invalid choice"),
@@ -248,13 +248,15 @@ CSVS = [
 ]
 
 
-@pytest.mark.parametrize("command", ["plot", "animate"])
+OUTPUT_OF = {"plot": "x.png", "animate": "x.gif", "export-fcd": "x.fcd.xml"}
+
+
+@pytest.mark.parametrize("command", list(OUTPUT_OF))
 @pytest.mark.parametrize("damage,needle", [c[1:] for c in CSVS], ids=[c[0] for c in CSVS])
 def test_bad_csvs(good_run, tmp_path, capsys, command, damage, needle):
     csv = _damaged(good_run, tmp_path, **damage)
-    _check(capsys, main([command, str(csv), "--out", str(tmp_path / ("x.png" if command == "plot" else "x.gif"))]),
-           2, needle)
-    assert not (tmp_path / "x.png").exists() and not (tmp_path / "x.gif").exists()
+    _check(capsys, main([command, str(csv), "--out", str(tmp_path / OUTPUT_OF[command])]), 2, needle)
+    assert not any((tmp_path / name).exists() for name in OUTPUT_OF.values())
 
 
 def test_plot_of_a_folder_or_a_missing_file(tmp_path, capsys):
@@ -273,10 +275,11 @@ SIDECARS = [
 ]
 
 
+@pytest.mark.parametrize("command", ["animate", "export-fcd"])
 @pytest.mark.parametrize("damage,needle", [c[1:] for c in SIDECARS], ids=[c[0] for c in SIDECARS])
-def test_bad_sidecars_for_animate(good_run, tmp_path, capsys, damage, needle):
+def test_bad_sidecars_for_animate(good_run, tmp_path, capsys, command, damage, needle):
     csv = _damaged(good_run, tmp_path, sidecar=damage)
-    _check(capsys, main(["animate", str(csv), "--out", str(tmp_path / "x.gif")]), 2, needle)
+    _check(capsys, main([command, str(csv), "--out", str(tmp_path / OUTPUT_OF[command])]), 2, needle)
 
 
 def _sumo_copy(d: Path, edit) -> str:
@@ -320,7 +323,7 @@ def test_bad_sumo_configs(tmp_path, capsys, edit, needle):
 
 
 def test_the_corpus_has_at_least_sixty_more_bad_inputs():
-    n = len(FILES) + len(SETS) + len(OPTIONS) + 2 * len(CSVS) + len(SIDECARS) + len(SUMO) + 3
+    n = len(FILES) + len(SETS) + len(OPTIONS) + 3 * len(CSVS) + 2 * len(SIDECARS) + len(SUMO) + 3
     assert n >= 60 + 40  # beyond the 40 files of tests/data/bad_scenarios
 
 

@@ -54,7 +54,7 @@ def test_epistemic_map_is_high_only_beyond_the_line_of_sight(scenarios_dir):
 
 def test_reproduce_quick_writes_figures_and_summary(tmp_path, scenarios_dir):
     proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", "reproduce", "--quick", "--quiet", "--scenario", "1",
-                           "--scenarios", str(scenarios_dir), "--out", str(tmp_path)], capture_output=True, text=True)
+                           "--scenario-dir", str(scenarios_dir), "--out", str(tmp_path)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     figs = sorted(p.name for p in (tmp_path / "figures").glob("*.png"))
     assert figs == ["fig3_sim1a.png", "fig4_sim1b.png", "fig5_sim1c.png", "fig6_sim1d.png", "fig7_epistemic_map.png"]

@@ -431,7 +431,8 @@ def _cell(v: Any) -> Any:
 def run_batch(specs: Sequence[RunSpec], out_dir: str | Path, workers: int = 1, engine: str = "local",
               scheduler: str | None = None, progress: Callable[[int, int, int, float], None] | None = None,
               fn: Callable[[RunSpec], RunRecord] = execute) -> BatchResult:
-    """Run (or resume) a batch; returns every run's record.  ``progress(done, failed, total, eta_s)``."""
+    """Run (or resume) a batch; returns every run's record.  ``progress(done, failed, total, eta_s)``:
+    once before any run (the runs an earlier batch finished, ``eta_s`` NaN), then after each run."""
     out_dir = io.output_dir(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     with locked(out_dir):

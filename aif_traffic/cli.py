@@ -181,6 +181,14 @@ def cmd_reproduce(args) -> int:
     return 0
 
 
+def _batch_progress(bar, done: int, failed: int, total: int, eta: float) -> None:
+    """run_batch's progress on ``bar``: its first call (ETA NaN) counts the runs an earlier batch finished."""
+    if math.isnan(eta):
+        bar.skip(done)
+    else:
+        bar.set(done, total, failed=failed)
+
+
 def cmd_batch(args) -> int:
     from aif_traffic.batch import expand, parse_grid, parse_seeds, run_batch
     from aif_traffic.progress import progress_bar
@@ -198,7 +206,7 @@ def cmd_batch(args) -> int:
     with progress_bar(len(specs), "batch", unit="run", enabled=not args.quiet) as bar:
         result = run_batch(specs, args.out, workers=args.workers or os.cpu_count() or 1, engine=args.engine,
                            scheduler=args.scheduler,
-                           progress=lambda done, failed, total, eta: bar.set(done, total, failed=failed))
+                           progress=lambda done, failed, total, eta: _batch_progress(bar, done, failed, total, eta))
     failed = result.failed
     print(f"{len(result.records)} runs, {len(failed)} failed: {result.runs_csv}")
     for r in failed:

@@ -5,13 +5,16 @@ and never print; the command line turns the callback into one of these.
 
 * On a terminal: a tqdm bar, redrawn in place (``\\r``) at most every :data:`TTY_INTERVAL` s.
 * Anywhere else (a log file, a pipe, CI): whole lines, ``\\n``-terminated and without ``\\r``,
-  in tqdm's own format (``tqdm.format_meter``) -- the first at the start, then at most one every
-  :data:`LINE_INTERVAL` s, and a final one when the work ends.
+  in tqdm's own format (``tqdm.format_meter``) -- the first when the work starts, then at most
+  one every :data:`LINE_INTERVAL` s, and a final one when it ends.
 
 Use it as a context manager::
 
     with progress_bar(total=len(specs), desc="batch", unit="run") as bar:
         run_batch(..., progress=lambda done, failed, total, eta: bar.set(done, failed=failed))
+
+``bar.skip(n)`` counts ``n`` items done before the command started (a resumed batch) without
+counting them in the rate and the ETA.
 """
 
 from __future__ import annotations
@@ -53,28 +56,33 @@ class BarProgress:
             self.bar.set_postfix_str(_postfix_text(postfix), refresh=False)
         self.bar.update(done - self.bar.n)  # tqdm redraws at most every mininterval
 
+    def skip(self, done: int) -> None:
+        """``done`` items finished before this command started (a resumed batch): counted, not timed."""
+        self.bar.initial = self.bar.n = self.bar.last_print_n = done
+        self.bar.refresh()
+
     def close(self) -> None:
         self.bar.close()
 
 
 class LineProgress:
-    """Plain lines (no ``\\r``) for a stream that is not a terminal: the first when it starts, then
-    at most one every ``interval`` s, and a last one at :meth:`close` unless the last line written
-    already showed the final state."""
+    """Plain lines (no ``\\r``) for a stream that is not a terminal: the first at the first
+    :meth:`set` or :meth:`skip` (the work's start), then at most one every ``interval`` s, and a
+    last one at :meth:`close` unless the last line written already showed the final state."""
 
     def __init__(self, total: int | None, desc: str, unit: str, stream: IO[str], interval: float = LINE_INTERVAL,
                  clock: Callable[[], float] = time.monotonic):
         self.total, self.desc, self.unit, self.stream = total, desc, unit, stream
         self.interval, self.clock = interval, clock
         self.start = clock()
-        self.done, self.postfix = 0, ""
-        self.last_line: float | None = None  # clock time of the last line written
+        self.done, self.initial, self.postfix = 0, 0, ""
+        self.last_line: float | None = None  # clock time of the last line written (None: none yet)
         self.written_state: tuple | None = None
-        self._write()
 
     def _line(self) -> str:
         return tqdm.format_meter(self.done, self.total, self.clock() - self.start, prefix=self.desc,
-                                 unit=self.unit, postfix=self.postfix or None, ascii=True, ncols=0)
+                                 unit=self.unit, postfix=self.postfix or None, ascii=True, ncols=0,
+                                 initial=self.initial)
 
     def _write(self) -> None:
         self.stream.write(self._line().replace("\r", "") + "\n")
@@ -92,8 +100,17 @@ class LineProgress:
         if self.last_line is None or self.clock() - self.last_line >= self.interval:
             self._write()
 
+    def skip(self, done: int) -> None:
+        """``done`` items finished before this command started (a resumed batch): counted, not in
+        the rate."""
+        self.done = self.initial = done
+        if self.last_line is None:
+            self._write()
+
     def close(self) -> None:
-        if self.written_state != (self.done, self.total, self.postfix):
+        """The final line, unless the last one showed this state or none was written (the
+        command stopped before its work began)."""
+        if self.last_line is not None and self.written_state != (self.done, self.total, self.postfix):
             self._write()
 
 
@@ -103,6 +120,10 @@ class NoProgress:
     def set(self, done: int, total: int | None = None, **postfix: Any) -> None:
         """Ignored."""
         del done, total, postfix
+
+    def skip(self, done: int) -> None:
+        """Ignored."""
+        del done
 
     def close(self) -> None:
         """Nothing to close."""

@@ -86,3 +86,67 @@ def test_one_run_stays_under_500_mb():
     result = peak_memory(SCENARIOS / "occlusion_1b.toml")
     assert result["steps"] == 51 and result["backend"] == "highway"
     assert 50.0 < result["peak_rss_mb"] < 500.0
+
+
+@pytest.mark.parametrize("args", [["-v", "validate", "{missing}"], ["validate", "{missing}", "-v"],
+                                  ["validate", "{missing}", "--verbose"]], ids=["before", "after", "after_long"])
+def test_verbose_before_or_after_the_command(tmp_path, capsys, caplog, args):
+    from aif_traffic.cli import build_parser
+
+    missing = str(tmp_path / "none.toml")
+    args = [a.format(missing=missing) for a in args]
+    assert build_parser().parse_args(args).verbose is True
+    assert build_parser().parse_args(["validate", missing]).verbose is False
+    assert main(args) == 2
+    assert [r.exc_info is not None for r in caplog.records if r.name == "aif_traffic.cli"] == [True]  # the traceback
+    assert capsys.readouterr().err.strip().startswith("aif-traffic: error:")
+    caplog.clear()
+    assert main(["validate", missing]) == 2
+    assert not [r for r in caplog.records if r.name == "aif_traffic.cli"]
+
+
+def _subparsers(parser):
+    import argparse
+
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return action.choices
+    return {}
+
+
+def test_every_option_of_every_command_has_help_and_shows_its_default():
+    import argparse
+
+    from aif_traffic.cli import DEPRECATED, build_parser
+
+    parser = build_parser()
+    commands = _subparsers(parser)
+    assert {"run", "batch", "reproduce", "animate", "bench", "export-fcd"} <= set(commands)
+    for name, sub in [("aif-traffic", parser)] + list(commands.items()):
+        for action in sub._actions:
+            if isinstance(action, (argparse._HelpAction, argparse._SubParsersAction)):
+                continue
+            if action.help == argparse.SUPPRESS:  # only the deprecated aliases are hidden
+                assert set(action.option_strings) <= set(DEPRECATED), (name, action.option_strings)
+                continue
+            assert action.help and action.help.strip(), (name, action.option_strings or action.dest)
+        text = sub.format_help()
+        for action in sub._actions:
+            default = action.default
+            if action.option_strings and isinstance(default, (int, float, str)) and not isinstance(default, bool) \
+                    and action.help != argparse.SUPPRESS and default is not argparse.SUPPRESS:
+                assert f"(default: {default})" in " ".join(text.split()), (name, action.option_strings)
+    assert "(default: 5)" in commands["animate"].format_help()  # --fps
+
+
+def test_reproduce_scenarios_is_a_deprecated_alias_of_scenario_dir(tmp_path, capsys, caplog):
+    from aif_traffic.cli import build_parser
+
+    args = build_parser().parse_args(["reproduce", "--scenarios", "x"])
+    assert args.scenarios_deprecated == "x" and args.scenario_dir is None
+    shown = _subparsers(build_parser())["reproduce"].format_help()
+    assert "--scenario-dir DIR" in shown and "--scenarios" not in shown  # hidden from the help
+    missing = str(tmp_path / "none")
+    assert main(["reproduce", "--scenarios", missing, "--out", str(tmp_path / "out")]) == 2
+    assert "--scenarios: expected a folder of scenario files" in capsys.readouterr().err
+    assert any("deprecated: use --scenario-dir" in r.getMessage() for r in caplog.records)

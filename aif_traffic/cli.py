@@ -103,7 +103,6 @@ def _run_rendered(scenario, seed: int, args):
 
 def cmd_animate(args) -> int:
     from aif_traffic.animate import animate_run
-
     from aif_traffic.progress import progress_bar
 
     out = args.out or str(Path(args.run).with_suffix(".gif"))
@@ -348,10 +347,10 @@ def build_parser() -> argparse.ArgumentParser:
         q.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                        help="override a scenario key, e.g. --set belief.p_pedestrian=0.05 (repeatable)")
 
-    backends = ["highway", "sumo"]
     q = sub.add_parser("run", help="run one scenario → trajectory CSV + JSON sidecar")
     q.add_argument("scenario", help="a scenario file or the name of a shipped scenario (aif-traffic list)")
-    q.add_argument("--backend", choices=backends, default=None, help="simulator (default: the scenario's world.backend)")
+    q.add_argument("--backend", choices=["highway", "sumo"], default=None,
+                   help="simulator (default: the scenario's world.backend)")
     q.add_argument("--seed", type=SEED, default=None, help="random seed (default: the scenario's seed)")
     add_set(q)
     q.add_argument("--out", default="out", help="output folder: OUT/<scenario>/<backend>/seed<k>.csv and .json")
@@ -396,7 +395,8 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2",
                    help="a scenario key and its values, e.g. --grid preferences.gaze_on_road=-5,-7,-10 (repeatable)")
     add_set(q)
-    q.add_argument("--backend", choices=backends, default=None, help="simulator (default: each scenario's world.backend)")
+    q.add_argument("--backend", choices=["highway", "sumo"], default=None,
+                   help="simulator (default: each scenario's world.backend)")
     q.add_argument("--workers", type=WORKERS, default=None, help="processes (default: CPU count)")
     q.add_argument("--engine", choices=["local", "dask"], default="local", help="local processes or a Dask cluster")
     q.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)")
@@ -415,7 +415,7 @@ def build_parser() -> argparse.ArgumentParser:
     q = sub.add_parser("validate", help="check scenario files (and a SUMO scenario's files against its network) "
                        "without running them")
     q.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario files or shipped names")
-    q.add_argument("--backend", choices=backends, default=None, help="check for this backend (default: "
+    q.add_argument("--backend", choices=["highway", "sumo"], default=None, help="check for this backend (default: "
                    "the scenario's world.backend)")
     add_set(q)
     q.set_defaults(func=cmd_validate)

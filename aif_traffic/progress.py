@@ -19,6 +19,7 @@ counting them in the rate and the ETA.
 
 from __future__ import annotations
 
+import shutil
 import sys
 import time
 from typing import IO, Any, Callable
@@ -45,8 +46,11 @@ class BarProgress:
     """A tqdm bar on a terminal; :meth:`set` moves it to an absolute count."""
 
     def __init__(self, total: int | None, desc: str, unit: str, stream: IO[str]):
+        # the terminal's size with shutil's fallback (80 x 24) where it reports 0 x 0 (some CI ptys):
+        # tqdm would take 0 rows and hide the bar
+        size = shutil.get_terminal_size()
         self.bar = tqdm(total=total, desc=desc, unit=unit, file=stream, mininterval=TTY_INTERVAL,
-                        dynamic_ncols=True, leave=True, ascii=None)
+                        ncols=size.columns, nrows=size.lines, leave=True, ascii=None)
 
     def set(self, done: int, total: int | None = None, **postfix: Any) -> None:
         """``done`` of ``total`` (unchanged when None) finished; ``postfix`` shown after the bar."""

@@ -161,3 +161,26 @@ def test_bad_input_is_one_line_naming_the_file(tmp_path, capsys, occlusion_run):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and str(users) in err[0] and "columns of a trajectory CSV" in err[0]
     assert not (tmp_path / "x.xml").exists()
+
+
+@pytest.mark.parametrize("persons", [False, True], ids=["vehicles", "persons"])
+def test_sumo_plot_trajectories_reads_every_record(traffic_run, capsys, tmp_path, persons):
+    """SUMO's own tools/plot_trajectories.py (which parses with fixed attribute orders) keeps every
+    vehicle record -- and with --persons every person record -- of the export."""
+    import os
+    import subprocess
+    import sys
+
+    sumo = pytest.importorskip("sumo")
+    tool = Path(sumo.SUMO_HOME) / "tools" / "plot_trajectories.py"
+    if not tool.is_file():
+        pytest.skip("SUMO's tools are not installed")
+    xml = _export(traffic_run, capsys)
+    tag = "person" if persons else "vehicle"
+    n = sum(1 for timestep in ET.parse(xml).getroot() for _ in timestep.iter(tag))
+    env = dict(os.environ, SUMO_HOME=str(sumo.SUMO_HOME), MPLBACKEND="Agg")
+    proc = subprocess.run([sys.executable, str(tool), "-t", "xy", "--blind", "-o", str(tmp_path / "xy.png"), "-v",
+                           *(["--persons"] if persons else []), str(xml)], capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert f"Found {n} datapoints in {xml} and kept {n}" in proc.stdout and n > 0
+    assert (tmp_path / "xy.png").stat().st_size > 0

@@ -146,3 +146,19 @@ def test_animate_reports_every_frame(tmp_path):
     calls = []
     animate_run(csv, tmp_path / "a.gif", progress=lambda done, total: calls.append((done, total)))
     assert calls == [(k, 4) for k in range(5)]
+
+
+def _fake_job(job):
+    """A stand-in for reproduce._run (module level: the process pool pickles it by name)."""
+    return job.key, job.seed, f"{job.key}/seed{job.seed}.csv", {"seed": job.seed}
+
+
+def test_reproduce_reports_before_the_first_run_and_after_each(monkeypatch):
+    from aif_traffic import reproduce
+
+    monkeypatch.setattr(reproduce, "_run", _fake_job)
+    calls = []
+    jobs = [reproduce.Job(key, "unused.toml", seed, "out") for key in ("1a", "1b") for seed in range(2)]
+    out = reproduce.run_jobs(jobs, 2, progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(k, 4) for k in range(5)]
+    assert out["1b"] == [(0, "1b/seed0.csv", {"seed": 0}), (1, "1b/seed1.csv", {"seed": 1})]

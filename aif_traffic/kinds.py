@@ -32,7 +32,7 @@ class ModelKind:
     model: str  # entry point of the generative model class: Model(scenario)
     highway: str  # entry point of the adapters.highway.EnvBinding that runs it on highway-env
     env_id: str  # gymnasium id of our highway-env scenario of this kind
-    env_entry_point: str  # its class
+    env_entry_point: str  # its factory (adapters.registered: scenario= or config=, TimeLimit from the duration)
     sumo: str  # entry point of the adapters.sumo world class
     metrics: str  # entry point of the summary-metrics function (rows, scenario) -> dict
     estimators: tuple[str, ...]  # planner.epistemic values it supports
@@ -46,6 +46,8 @@ class ModelKind:
     bench_estimators: tuple[str, ...] = ()
     bench_decisions: int | None = None  # decisions timed (None: the whole episode)
     highway_world: str = "aif_traffic.adapters.highway:HighwayWorld"  # entry point of its highway-env world
+    env_normalized_id: str = ""  # gymnasium id of its normalised variant (actions in [-1, 1], a discrete gaze)
+    env_normalized_entry_point: str = ""
     truth_columns: tuple[str, ...] = BASE_TRUTH  # the GroundTruth fields its CSV carries
 
     def load(self, part: str) -> Any:
@@ -64,7 +66,9 @@ OCCLUSION = ModelKind(
     model="aif_traffic.models.occlusion:OcclusionModel",
     highway="aif_traffic.adapters.highway:OCCLUSION_BINDING",
     env_id="aif_traffic/OccludedPedestrian-v0",
-    env_entry_point="aif_traffic.envs.occluded_pedestrian:OccludedPedestrianEnv",
+    env_entry_point="aif_traffic.adapters.registered:occluded_pedestrian",
+    env_normalized_id="aif_traffic/OccludedPedestrianNormalized-v0",
+    env_normalized_entry_point="aif_traffic.adapters.registered:occluded_pedestrian_normalized",
     sumo="aif_traffic.adapters.sumo:SumoOcclusionWorld",
     metrics="aif_traffic.metrics:occlusion_metrics",
     estimators=("kde", "exact"),
@@ -83,7 +87,9 @@ TIMESHARING = ModelKind(
     model="aif_traffic.models.timesharing:TimesharingModel",
     highway="aif_traffic.adapters.highway:TIMESHARING_BINDING",
     env_id="aif_traffic/GazeLane-v0",
-    env_entry_point="aif_traffic.envs.gaze_lane:GazeLaneEnv",
+    env_entry_point="aif_traffic.adapters.registered:gaze_lane",
+    env_normalized_id="aif_traffic/GazeLaneNormalized-v0",
+    env_normalized_entry_point="aif_traffic.adapters.registered:gaze_lane_normalized",
     sumo="aif_traffic.adapters.sumo:SumoGazeWorld",
     metrics="aif_traffic.metrics:timesharing_metrics",
     estimators=("gaussian", "kde"),

@@ -22,7 +22,6 @@ import numpy as np
 
 from aif_traffic.adapters import frames
 from aif_traffic.envs import occluded_pedestrian, register_envs
-from aif_traffic.envs.gaze_lane import NULL
 from aif_traffic.kinds import kind_of
 from aif_traffic.records import Action, GroundTruth, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
@@ -38,6 +37,7 @@ def occlusion_env_config(scenario: Scenario) -> dict:
     return {
         "simulation_frequency": 15,
         "policy_frequency": 5,
+        "physical_actions": True,  # the driver's commands in m/s²
         "duration": scenario.duration,
         "lane_width": w.lane_width,
         "speed_limit": w.speed_limit,
@@ -54,11 +54,13 @@ def occlusion_env_config(scenario: Scenario) -> dict:
 
 
 def occlusion_observation(vec: np.ndarray, scenario: Scenario, t: float) -> Observation:
-    """An OccludedPedestrian-v0 observation vector (highway-env frame) as a road-frame record."""
+    """An OccludedPedestrian-v0 observation vector (highway-env frame; the env's float32 observation
+    or its float64 ``reading``) as a road-frame record (NaN where the mask ``ped_seen`` is 0)."""
     ego = occluded_pedestrian.EGO_FIELDS
     x, y, vx, vy, ax, ay, heading, speed, conflict, lane_exit = vec[:ego]
     sites = vec[ego:].reshape(len(scenario.world.pedestrian_sites), occluded_pedestrian.SITE_FIELDS)
-    position = np.where(sites[:, 2:4] == occluded_pedestrian.NULL, np.nan, frames.points_to_road(sites[:, 2:4]))
+    seen = sites[:, [occluded_pedestrian.PED_SEEN] * 2] > 0.5
+    position = np.where(seen, frames.points_to_road(sites[:, 2:4]), np.nan)
     half = scenario.world.lane_width / 2.0
     y_road = frames.to_road(y)
     return Observation(
@@ -96,6 +98,7 @@ def timesharing_env_config(scenario: Scenario) -> dict:
     return {
         "simulation_frequency": 15,
         "policy_frequency": 5,
+        "physical_actions": True,  # the driver's commands in m/s², rad/s
         "duration": scenario.duration,
         "lane_width": scenario.world.lane_width,
         "lane_sections": [list(row) for row in scenario.world.section_rows()],
@@ -110,16 +113,16 @@ def timesharing_env_config(scenario: Scenario) -> dict:
 
 
 def timesharing_observation(vec: np.ndarray, scenario: Scenario, t: float) -> Observation:
-    """A GazeLane-v0 observation vector (highway-env frame) as a road-frame record (NaN where the
-    gaze mask hides)."""
-    x, y, heading, steering, speed, acc, rate, gaze, left, right = vec
+    """A GazeLane-v0 observation vector (highway-env frame; the env's float32 observation or its
+    float64 ``reading``) as a road-frame record (NaN where the masks ``gaze``, ``steering_seen`` hide)."""
+    x, y, heading, steering, speed, acc, rate, gaze, left, right, steering_seen = vec
     on = gaze > 0.5
     seen = (lambda v: float(v)) if on else (lambda v: NAN)
     heading_road = frames.to_road(heading) if on else NAN
     return Observation(
         t=t, x=seen(x), y=frames.to_road(y) if on else NAN, heading=heading_road, speed=float(speed),
         vx=speed * math.cos(heading_road) if on else NAN, vy=speed * math.sin(heading_road) if on else NAN,
-        ax=float(acc), ay=NAN, steering=frames.to_road(steering) if on and steering != NULL else NAN,
+        ax=float(acc), ay=NAN, steering=frames.to_road(steering) if on and steering_seen > 0.5 else NAN,
         steering_rate=frames.to_road(rate),
         gaze=int(on), lane_exit=bool(left > 0.5 or right > 0.5), crossed_left=bool(left > 0.5),
         crossed_right=bool(right > 0.5),
@@ -175,14 +178,14 @@ class HighwayWorld:
         self.t = 0.0
 
     def reset(self, seed: int) -> Observation:
-        vec, _ = self.env.reset(seed=seed)
+        self.env.reset(seed=seed)
         self.t = 0.0
-        return self.binding.observation(vec, self.scenario, self.t)
+        return self.binding.observation(self.env.unwrapped.reading, self.scenario, self.t)  # float64, unclipped
 
     def step(self, action: Action) -> Observation:
-        vec, *_ = self.env.step(self.binding.action(action))
+        self.env.step(self.binding.action(action))
         self.t = round(self.t + self.dt, 10)
-        return self.binding.observation(vec, self.scenario, self.t)
+        return self.binding.observation(self.env.unwrapped.reading, self.scenario, self.t)
 
     def ground_truth(self) -> GroundTruth:
         """The true ego state in the road frame and the true-world events (for the CSV and metrics)."""

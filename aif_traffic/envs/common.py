@@ -1,9 +1,11 @@
-"""What our highway-env scenarios share: physical commands, a fixed-length episode, an own sensor."""
+"""What our highway-env scenarios share: [-1, 1] or physical commands, a fixed-length episode, an own
+sensor whose float32 observation has bounds and a visibility mask."""
 
 from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
+from gymnasium import spaces
 from highway_env import utils
 from highway_env.envs.common.abstract import AbstractEnv
 
@@ -21,21 +23,73 @@ def _checked_action(action, shape: tuple[int, ...]) -> np.ndarray:
     return a.reshape(shape)
 
 
-class SensorEnv(AbstractEnv):
-    """An :class:`AbstractEnv` whose actions are physical commands (no [-1, 1] scaling) and whose
-    observation comes from the env's own sensor (``_observe``), stepped ``policy_frequency`` times
-    a second with ``simulation_frequency // policy_frequency`` simulation frames per step.
+def scale_command(u: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """Normalised commands ``u`` in [-1, 1] as physical ones in [low, high]: 0 is no command
+    (-1 → low, 0 → 0, 1 → high, linear on each side) when low <= 0 <= high, else -1 → low and
+    1 → high linearly.  All arrays of one shape; units those of ``low`` and ``high``."""
+    u, low, high = (np.asarray(v, dtype=float) for v in (u, low, high))
+    sided = np.where(u < 0.0, np.abs(u) * low, u * high)
+    linear = low + 0.5 * (u + 1.0) * (high - low)
+    return np.where((low <= 0.0) & (high >= 0.0), sided, linear)
 
-    Subclasses build the scene in ``_reset``, set the spaces in ``define_spaces``, apply a clipped
-    action in ``_command`` and may hook ``_before_frame`` / ``_after_frame`` / ``_after_step``.
+
+class SensorEnv(AbstractEnv):
+    """An :class:`AbstractEnv` whose observation comes from the env's own sensor, stepped
+    ``policy_frequency`` times a second with ``simulation_frequency // policy_frequency``
+    simulation frames per step, for ``duration`` seconds (then ``truncated``).
+
+    Actions: with ``physical_actions`` false (the default, gymnasium's convention) a float32 Box in
+    [-1, 1] for each command :meth:`scaled_commands` marks, mapped by :func:`scale_command` onto
+    :meth:`command_bounds` (0 is no command), the other components as they are; with
+    ``physical_actions`` true (what the highway adapter sets for the driver) a float64 Box of the
+    physical commands themselves (m/s², rad/s).  Either way the action is clipped to its space.
+
+    Observations: the sensor's reading (:meth:`_sense`, float64, kept as :attr:`reading` for the
+    adapter) clipped to :meth:`observation_bounds` and cast to float32.  What the sensor does not
+    see is 0 with a mask component 0 beside it (no sentinel values).
+
+    Subclasses build the scene in ``_reset``, give the bounds, apply a physical action in
+    ``_command`` and may hook ``_before_frame`` / ``_after_frame`` / ``_after_step``.
     """
+
+    reading: np.ndarray  # the last observation before clipping and the float32 cast (float64)
 
     @classmethod
     def default_config(cls) -> dict:
         config = super().default_config()
-        utils.update_config(config, {"simulation_frequency": 15, "policy_frequency": 5, "duration": 30.0})
+        utils.update_config(config, {"simulation_frequency": 15, "policy_frequency": 5, "duration": 30.0,
+                                     "physical_actions": False})
         return config
 
+    # -- spaces ---------------------------------------------------------------------------------
+    def command_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The physical commands' lower and upper bounds, one per action component."""
+        raise NotImplementedError
+
+    def scaled_commands(self) -> np.ndarray:
+        """Which action components are given in [-1, 1] when ``physical_actions`` is false (bool per component)."""
+        return np.ones(len(self.command_bounds()[0]), dtype=bool)
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds of every observation component over the configured episode."""
+        raise NotImplementedError
+
+    def define_spaces(self) -> None:
+        low, high = self.command_bounds()
+        if self.config["physical_actions"]:
+            self.action_space = spaces.Box(low=low, high=high, dtype=np.float64)
+        else:
+            scaled = self.scaled_commands()
+            self.action_space = spaces.Box(low=np.where(scaled, -1.0, low).astype(np.float32),
+                                           high=np.where(scaled, 1.0, high).astype(np.float32), dtype=np.float32)
+        low, high = self.observation_bounds()  # float32 of the bounds: the observation is clipped to them
+        self.observation_space = spaces.Box(low=low.astype(np.float32), high=high.astype(np.float32), dtype=np.float32)
+
+    def episode_steps(self) -> int:
+        """Steps in an episode: ``duration`` × ``policy_frequency`` (the TimeLimit of a registered id)."""
+        return int(round(self.config["duration"] * self.config["policy_frequency"]))
+
+    # -- the loop -------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         gym.Env.reset(self, seed=seed)
         if options and "config" in options:
@@ -49,10 +103,19 @@ class SensorEnv(AbstractEnv):
         obs = self._observe()
         return obs, self._info(obs)
 
+    def physical_action(self, action) -> np.ndarray:
+        """An action of :attr:`action_space` as the physical command vector (float64), clipped."""
+        space = self.action_space
+        a = np.clip(_checked_action(action, space.shape), space.low, space.high)
+        if self.config["physical_actions"]:
+            return a
+        scaled = self.scaled_commands()
+        return np.where(scaled, scale_command(a, *self.command_bounds()), a)
+
     def step(self, action):
         if self.road is None or self.vehicle is None:
             raise RuntimeError("call reset() before step()")
-        a = np.clip(_checked_action(action, self.action_space.shape), self.action_space.low, self.action_space.high)
+        a = self.physical_action(action)
         self._command(a)
         frames = int(self.config["simulation_frequency"] // self.config["policy_frequency"])
         for frame in range(frames):
@@ -70,6 +133,15 @@ class SensorEnv(AbstractEnv):
         if self.render_mode == "human":
             self.render()
         return obs, self._reward(a), self._is_terminated(), self._is_truncated(), info
+
+    def _observe(self) -> np.ndarray:
+        self.reading = np.asarray(self._sense(), dtype=np.float64)
+        space = self.observation_space
+        return np.clip(self.reading, space.low, space.high).astype(np.float32)
+
+    def _sense(self) -> np.ndarray:
+        """The sensor's reading now (float64, the observation's layout)."""
+        raise NotImplementedError
 
     def _command(self, action: np.ndarray) -> None:
         self.vehicle.act(action)

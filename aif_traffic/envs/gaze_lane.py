@@ -9,20 +9,27 @@ drawn as one highway-env lane per stretch of constant width (tapers in steps of 
 A highway-env scenario entirely in highway-env's own frame: x forward, y to the driver's
 *right*, headings and steering angles clockwise seen from above — config, state, commands and
 observations alike (the road frame, y to the left, is the adapter's:
-:mod:`aif_traffic.adapters.frames`).  The ego is a kinematic bicycle
-(:func:`aif_traffic.kinematics.step_bicycle`) driven by physical commands
-``[acceleration (m/s²), steering rate (rad/s), gaze (>= 0.5: on road)]``; white noise of
-intensity ``steering_noise`` (rad/s) disturbs its steering angle in every simulation step.
-The env's own sensor applies the gaze mask: while the gaze is off the road, the position,
-heading and steering angle are ``NULL`` (-1000); speed, acceleration, steering rate, the gaze
-and the rumble strips (lane edge crossed left / right) are always observed.  An on-road look sees
-y and θ with the glance's noise σ(τ), falling with the gaze's dwell τ on the road
-(:func:`aif_traffic.models.glance.glance_noise`), and the steering angle stays null (it is the
-disturbed wheel angle; ``glance_noise`` [0, 0]: the paper's exact look, steering angle included).
+:mod:`aif_traffic.adapters.frames`; the CSVs' y is the mirror, y to the left).  The ego is a
+kinematic bicycle (:func:`aif_traffic.kinematics.step_bicycle`) driven by ``[acceleration,
+steering rate, gaze]``: by default a float32 Box ``[-1, 1] × [-1, 1] × [0, 1]``, the first two scaled
+onto ``acceleration_range`` and ``steering_rate_range`` (0 is no command), with ``physical_actions``
+the commands in m/s² and rad/s (the driver's, through the highway adapter); the gaze is on the road
+for the next observation when >= 0.5 (:class:`GazeLaneNormalizedEnv` takes it as a discrete 0 / 1).
+White noise of intensity ``steering_noise`` (rad/s) disturbs the steering angle in every simulation
+step.  The env's own sensor applies the gaze mask: while the gaze is off the road, the position,
+heading and steering angle are 0 and masked (``gaze`` 0); speed, acceleration, steering rate, the
+gaze and the rumble strips (lane edge crossed left / right) are always observed.  An on-road look
+sees y and θ with the glance's noise σ(τ), falling with the gaze's dwell τ on the road
+(:func:`aif_traffic.models.glance.glance_noise`), and the steering angle stays masked
+(``steering_seen`` 0: it is the disturbed wheel angle; ``glance_noise`` [0, 0]: the paper's exact
+look, steering angle included).
 
-Observation vector (float64): ``[x, y, heading, steering, speed, acceleration, steering_rate,
-gaze, crossed_left, crossed_right]``; ``crossed_left`` is the lane edge at y = −w(x) / 2,
-``crossed_right`` the one at +w(x) / 2, w(x) the lane's width where the ego's reference point is.
+Observation (float32, :meth:`GazeLaneEnv.observation_bounds`): ``[x, y, heading, steering, speed,
+acceleration, steering_rate, gaze, crossed_left, crossed_right, steering_seen]``; ``gaze`` is the
+mask of x, y and heading, ``gaze`` × ``steering_seen`` that of the steering angle; angles are
+wrapped to [−π, π]; ``crossed_left`` is the lane edge at y = −w(x) / 2, ``crossed_right`` the one
+at +w(x) / 2, w(x) the lane's width where the ego's reference point is.  Reward per step: ``speed
+/ speed_limit`` − 10 × (outside the lane); never terminated, truncated at ``duration``.
 
 A standard-normal draw ξ of the steering disturbance or of a look's noise means the same
 physical direction in either frame: ξ > 0 turns the wheel, and errs the look, towards the
@@ -38,14 +45,19 @@ from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
-from aif_traffic.envs.common import SensorEnv
+from aif_traffic.envs.common import SensorEnv, _checked_action, scale_command
 from aif_traffic.geometry import lane_half_width
 from aif_traffic.kinematics import step_bicycle
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
 
-NULL = -1000.0
-OBS_FIELDS = 10
-MASKED = (0, 1, 2, 3)  # x, y, heading, steering: seen only on road
+OBS_FIELDS = 11
+MASKED = (0, 1, 2, 3)  # x, y, heading, steering: seen only on road (0 while masked)
+GAZE, STEERING_SEEN = 7, 10  # the masks' components
+
+
+def wrapped(angle: float) -> float:
+    """An angle [rad] in [−π, π]: itself when it already is (bit for bit), else wrapped."""
+    return angle if -np.pi <= angle <= np.pi else float((angle + np.pi) % (2.0 * np.pi) - np.pi)
 
 
 class BicycleEgo(Vehicle):
@@ -100,12 +112,34 @@ class GazeLaneEnv(SensorEnv):
         })
         return config
 
-    def define_spaces(self) -> None:
+    def command_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         c = self.config
-        lo = [c["acceleration_range"][0], c["steering_rate_range"][0], 0.0]
-        hi = [c["acceleration_range"][1], c["steering_rate_range"][1], 1.0]
-        self.action_space = spaces.Box(low=np.array(lo), high=np.array(hi), dtype=np.float64)
-        self.observation_space = spaces.Box(low=-np.inf, high=np.inf, shape=(OBS_FIELDS,), dtype=np.float64)
+        return (np.array([c["acceleration_range"][0], c["steering_rate_range"][0], 0.0], dtype=float),
+                np.array([c["acceleration_range"][1], c["steering_rate_range"][1], 1.0], dtype=float))
+
+    def scaled_commands(self) -> np.ndarray:
+        return np.array([True, True, False])  # the gaze stays a [0, 1] switch
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds that hold over the configured episode: with T = ``duration``, A the largest
+        |acceleration| and v = ego speed + A T [m/s], x in [min(0, ego x − v T) − 1, max(0, ego x +
+        v T) + 1] and y in [min(0, ego y − v T) − m, max(0, ego y + v T) + m] [m], m = 1 m + 10 times
+        the first look's σ of y; heading and steering in [−π, π] [rad]; speed in [0, v] [m/s];
+        acceleration in ±(A + 1) [m/s²]; the steering rate in ``steering_rate_range`` (with 0)
+        [rad/s]; gaze, flags and masks in [0, 1]."""
+        c = self.config
+        T = float(c["duration"])
+        a_max = max(abs(a) for a in c["acceleration_range"])
+        v = c["ego"]["speed"] + a_max * T
+        look = glance_noise(1.0 / c["policy_frequency"], tuple(c["glance_noise"]), c["glance_acquisition"])
+        m = 1.0 + 10.0 * float(np.max(look))
+        x0, y0 = c["ego"]["x"], c["ego"]["y"]
+        w_lo, w_hi = c["steering_rate_range"]
+        low = [min(0.0, x0 - v * T) - 1.0, min(0.0, y0 - v * T) - m, -np.pi, -np.pi, 0.0, -a_max - 1.0,
+               min(0.0, w_lo), 0.0, 0.0, 0.0, 0.0]
+        high = [max(0.0, x0 + v * T) + 1.0, max(0.0, y0 + v * T) + m, np.pi, np.pi, v, a_max + 1.0,
+                max(0.0, w_hi), 1.0, 1.0, 1.0, 1.0]
+        return np.array(low, dtype=float), np.array(high, dtype=float)
 
     def _reset(self) -> None:
         c = self.config
@@ -163,16 +197,18 @@ class GazeLaneEnv(SensorEnv):
         y = self.vehicle.state[1]
         return bool(y < -half), bool(y > half)
 
-    def _observe(self) -> np.ndarray:
+    def _sense(self) -> np.ndarray:
         x, y, th, dl, v, a = self.vehicle.state
         left, right = self.crossed()
-        obs = np.array([x, y, th, dl, v, a, self.vehicle.command[1], float(self.gaze), float(left), float(right)])
+        obs = np.array([x, y, th, dl, v, a, self.vehicle.command[1], float(self.gaze), float(left), float(right), 1.0])
         if not self.gaze:
-            obs[list(MASKED)] = NULL
+            obs[list(MASKED)] = 0.0
+            obs[STEERING_SEEN] = 0.0
         elif max(self.config["glance_noise"]) > 0.0:
             sigma = glance_noise(self.dwell, tuple(self.config["glance_noise"]), self.config["glance_acquisition"])
             obs[1:3] -= sigma * self.np_random.standard_normal(2)  # y [m], θ [rad]; ξ > 0: towards the left, −y
-            obs[3] = NULL  # the disturbed steering angle is inferred from how y and θ move, not seen
+            obs[3], obs[STEERING_SEEN] = 0.0, 0.0  # the disturbed steering angle is inferred from how y and θ move, not seen
+        obs[2], obs[3] = wrapped(float(obs[2])), wrapped(float(obs[3]))
         return obs
 
     def _command(self, action: np.ndarray) -> None:
@@ -191,3 +227,28 @@ class GazeLaneEnv(SensorEnv):
 
     def _info(self, obs, action=None) -> dict:
         return {"speed": float(self.vehicle.speed), "gaze": int(self.gaze), "lane_exit": any(self.crossed())}
+
+
+class GazeLaneNormalizedEnv(GazeLaneEnv):
+    """``aif_traffic/GazeLaneNormalized-v0``: :class:`GazeLaneEnv` whose action is a Dict of the
+    motion commands ``"motion"`` — float32 Box [-1, 1]², acceleration and steering rate scaled as
+    :class:`GazeLaneEnv` scales them (0 is no command) — and the gaze ``"gaze"``, Discrete(2) (1: on
+    the road for the next observation).  Observation, reward and episode are :class:`GazeLaneEnv`'s;
+    ``physical_actions`` has no effect on the action."""
+
+    def define_spaces(self) -> None:
+        super().define_spaces()
+        self.action_space = spaces.Dict({"motion": spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32),
+                                         "gaze": spaces.Discrete(2)})
+
+    def physical_action(self, action) -> np.ndarray:
+        """``{"motion": [u_a, u_w] in [-1, 1], "gaze": 0 or 1}`` as ``[acceleration (m/s²), steering
+        rate (rad/s), gaze]``; anything else is a ValueError."""
+        if not isinstance(action, dict) or set(action) != {"motion", "gaze"}:
+            raise ValueError(f"action must be a dict {{'motion': 2 numbers in [-1, 1], 'gaze': 0 or 1}}, got {action!r}")
+        motion = np.clip(_checked_action(action["motion"], (2,)), -1.0, 1.0)
+        gaze = _checked_action(action["gaze"], (1,))[0]
+        if gaze not in (0.0, 1.0):
+            raise ValueError(f"action must have gaze 0 or 1, got {action['gaze']!r}")
+        low, high = self.command_bounds()
+        return np.append(scale_command(motion, low[:2], high[:2]), gaze)

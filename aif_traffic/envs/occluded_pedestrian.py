@@ -4,8 +4,8 @@ A highway-env scenario entirely in highway-env's own frame: x forward, y to the 
 *right*, headings clockwise seen from above — config, state, commands, the sensor's rules and
 observations alike (the road frame, y to the left, is the adapter's:
 :mod:`aif_traffic.adapters.frames`; the defaults below put the parked vehicle on the right kerb,
-at +y).  The ego is a point mass driven by physical accelerations ``[ax, ay]`` in m/s² (no
-[-1, 1] scaling); its forward speed never goes below 0.  Occluders are solid :class:`Obstacle` boxes; at each site
+at +y).  The ego is a point mass driven by accelerations ``[ax, ay]``
+(below); its forward speed never goes below 0.  Occluders are solid :class:`Obstacle` boxes; at each site
 with ``present`` a :class:`Pedestrian` waits and walks across the road once the ego comes within
 ``trigger_distance``.  The env's sensor gives the partial observation by line of sight in the
 true world (:func:`aif_traffic.geometry.line_of_sight`).
@@ -18,9 +18,17 @@ on the ego is ``crashed`` and stops.  A conflict is a pedestrian in the ego's pa
 ``conflict_reach`` of the ego's centre along x (default: ``safe_distance`` from the ego's bumpers,
 ``safe_distance + length / 2``).
 
-Observation vector (float64), all in highway-env's frame:
+Actions (:class:`~aif_traffic.envs.common.SensorEnv`): ``[ax, ay]``, by default a float32 Box in
+[-1, 1]² scaled onto ``acceleration_range`` (0 is no acceleration); with ``physical_actions`` the
+accelerations themselves in m/s² (the driver's, through the highway adapter).
+
+Observation (float32, :meth:`OccludedPedestrianEnv.observation_bounds`), all in highway-env's frame
+(y to the right: the CSVs' y is the mirror, y to the left):
 ``[x, y, vx, vy, ax, ay, heading of travel, speed, conflict, lane_exit]`` then per site
-``[observed, present, ped_x, ped_y]``; an unseen pedestrian's position is ``NULL`` (-1000).
+``[site_seen, ped_seen, ped_x, ped_y]``: ``site_seen`` 1 when the line of sight reaches the site
+or its pedestrian, ``ped_seen`` 1 when a pedestrian there is in sight — the mask of ``ped_x``,
+``ped_y``, which are 0 while it is not.  Reward per step: ``vx / speed_limit`` − 10 × conflict;
+terminated at the first contact, truncated at ``duration``.
 """
 
 from __future__ import annotations
@@ -37,9 +45,9 @@ from aif_traffic import geometry
 from aif_traffic.envs.common import SensorEnv
 from aif_traffic.kinematics import step_point_mass
 
-NULL = -1000.0
 EGO_FIELDS = 10
 SITE_FIELDS = 4
+SITE_SEEN, PED_SEEN, PED_X, PED_Y = range(SITE_FIELDS)  # a site's fields
 
 
 class PointMassVehicle(Vehicle):
@@ -120,8 +128,8 @@ class OccludedPedestrianEnv(SensorEnv):
     @classmethod
     def default_config(cls) -> dict:
         config = super().default_config()
-        utils.update_config(config, {
-            "duration": 8.0,  # [s]
+        utils.update_config(config, {  # occlusion_1c's street and episode (conflict_reach aside: 1c's is 2 m)
+            "duration": 10.0,  # [s]
             "lane_width": 3.0,  # [m]
             "speed_limit": 10.0,  # [m/s]
             "road_length": 200.0,  # [m]
@@ -140,11 +148,31 @@ class OccludedPedestrianEnv(SensorEnv):
         return config
 
     # -- spaces ---------------------------------------------------------------------------------
-    def define_spaces(self) -> None:
+    def command_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         lo, hi = self.config["acceleration_range"]
-        self.action_space = spaces.Box(low=lo, high=hi, shape=(2,), dtype=np.float64)
-        n = EGO_FIELDS + SITE_FIELDS * len(self.config["sites"])
-        self.observation_space = spaces.Box(low=-np.inf, high=np.inf, shape=(n,), dtype=np.float64)
+        return np.array([lo, lo], dtype=float), np.array([hi, hi], dtype=float)
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds that hold over the configured episode: with T = ``duration``, A the largest
+        |acceleration| and v = ego speed + A T, positions lie in [x_min, x_max] × [−y_max, y_max]
+        (x_min = min(0, ego x, sites' x) − 1, x_max = max(0, sites' x + 1, ego x + v T + 1), y_max =
+        max(|ego y| + v T, |site y| + pedestrian speed × T) + 1) [m]; vx, vy in ±v and the speed in
+        [0, √2 v + 1] [m/s]; ax, ay in ±(max(A, v × simulation_frequency) + 1) [m/s²] (a contact
+        stops the ego within one frame); the heading in [−π, π] [rad]; flags and masks in [0, 1]."""
+        c = self.config
+        lo, hi = c["acceleration_range"]
+        T, a_max = float(c["duration"]), max(abs(lo), abs(hi))
+        v = c["ego"]["speed"] + a_max * T
+        xs = [s[0] for s in c["sites"]]
+        x_min = min([0.0, c["ego"]["x"]] + xs) - 1.0
+        x_max = max([0.0, c["ego"]["x"] + v * T] + xs) + 1.0
+        y_max = max([abs(c["ego"]["y"]) + v * T] + [abs(s[1]) + c["pedestrian"]["speed"] * T for s in c["sites"]]) + 1.0
+        acc = max(a_max, v * c["simulation_frequency"]) + 1.0
+        ego_lo = [x_min, -y_max, -v, -v, -acc, -acc, -np.pi, 0.0, 0.0, 0.0]
+        ego_hi = [x_max, y_max, v, v, acc, acc, np.pi, np.sqrt(2.0) * v + 1.0, 1.0, 1.0]
+        n = len(c["sites"])
+        return (np.array(ego_lo + [0.0, 0.0, x_min, -y_max] * n, dtype=float),
+                np.array(ego_hi + [1.0, 1.0, x_max, y_max] * n, dtype=float))
 
     # -- scene ----------------------------------------------------------------------------------
     def _reset(self) -> None:
@@ -244,7 +272,7 @@ class OccludedPedestrianEnv(SensorEnv):
     def lane_exit(self) -> bool:
         return bool(abs(self.vehicle.position[1]) > self.config["lane_width"] / 2.0)
 
-    def _observe(self) -> np.ndarray:
+    def _sense(self) -> np.ndarray:
         v = self.vehicle
         eye = v.position
         out = [v.position[0], v.position[1], v.velocity_xy[0], v.velocity_xy[1], v.accel_xy[0], v.accel_xy[1],
@@ -256,7 +284,7 @@ class OccludedPedestrianEnv(SensorEnv):
             if ped_visible:
                 out += [1.0, 1.0, ped.position[0], ped.position[1]]
             else:
-                out += [float(observed), 0.0, NULL, NULL]
+                out += [float(observed), 0.0, 0.0, 0.0]  # ped_seen 0 masks the position
         return np.array(out, dtype=np.float64)
 
     def ped_gap(self) -> float | None:

@@ -70,15 +70,16 @@ def test_highway_envs_right_is_the_road_frames_negative_y():
 # -- the envs hold highway-env's own numbers ----------------------------------------------------
 def test_gaze_lane_state_and_observation_are_highway_envs_own_numbers():
     env = gymnasium.make("aif_traffic/GazeLane-v0", config={"ego": {"x": 0.0, "y": 1.0, "speed": 10.0},
-                                                            "steering_noise": 0.0}).unwrapped
+                                                            "steering_noise": 0.0, "physical_actions": True}).unwrapped
     env.reset(seed=0)
     assert env.vehicle.position[1] == 1.0  # the config's y, unmirrored
     for _ in range(5):
         obs, *_ = env.step(np.array([0.0, 0.05, 1.0]))  # a positive steering rate: clockwise, to +y
     v = env.vehicle
     assert v.heading > 0.0 and v.position[1] > 1.0 and v.state[3] > 0.0
-    np.testing.assert_array_equal(obs[:4], [v.position[0], v.position[1], v.heading, v.state[3]])
-    assert obs[6] == 0.05 and v.command[1] == 0.05
+    np.testing.assert_array_equal(env.reading[:4], [v.position[0], v.position[1], v.heading, v.state[3]])
+    np.testing.assert_array_equal(obs[:4], env.reading[:4].astype(np.float32))
+    assert env.reading[6] == 0.05 and v.command[1] == 0.05
 
 
 def test_occluded_pedestrian_env_holds_the_scene_as_configured():

@@ -3,20 +3,22 @@ import numpy as np
 import pytest
 
 import aif_traffic  # noqa: F401
-from aif_traffic.envs.gaze_lane import NULL
+from aif_traffic.envs.gaze_lane import GAZE, MASKED, STEERING_SEEN
 
 
 def make(config=None, seed=0):
-    env = gymnasium.make("aif_traffic/GazeLane-v0", config=config or {}).unwrapped
+    """The env with physical commands (m/s², rad/s, gaze), as the driver's adapter makes it."""
+    env = gymnasium.make("aif_traffic/GazeLane-v0", config={"physical_actions": True, **(config or {})}).unwrapped
     obs, _ = env.reset(seed=seed)
     return env, obs
 
 
 def test_the_gaze_action_masks_position_heading_and_steering():
     env, obs = make()
-    assert obs[7] == 1.0 and np.all(obs[:4] != NULL)
+    assert obs[GAZE] == 1.0 and obs[STEERING_SEEN] == 1.0 and obs[4] == 10.0
     obs, *_ = env.step(np.array([0.0, 0.0, 0.0]))  # look away
-    assert obs[7] == 0.0 and np.all(obs[:4] == NULL)
+    assert obs[GAZE] == 0.0 and obs[STEERING_SEEN] == 0.0 and np.all(obs[list(MASKED)] == 0.0)
+    assert env.reading[0] == 0.0 and env.vehicle.state[0] > 1.0  # masked to 0, no sentinel
     assert obs[4] == pytest.approx(10.0)  # speed is always observed
     obs, *_ = env.step(np.array([0.0, 0.0, 1.0]))  # look back
     assert obs[7] == 1.0 and obs[0] == pytest.approx(4.0, abs=0.01)

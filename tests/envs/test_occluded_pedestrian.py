@@ -5,7 +5,7 @@ from gymnasium.utils.env_checker import check_env
 
 import aif_traffic  # noqa: F401
 from aif_traffic.envs import ENV_IDS
-from aif_traffic.envs.occluded_pedestrian import EGO_FIELDS, NULL
+from aif_traffic.envs.occluded_pedestrian import EGO_FIELDS, PED_SEEN, PED_X, SITE_SEEN
 
 
 @pytest.mark.parametrize("env_id", sorted(ENV_IDS))
@@ -29,7 +29,8 @@ def test_renders_rgb_frames_that_show_the_scene_moving():
 
 
 def make(config=None):
-    env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", config=config or {}).unwrapped
+    """The env with physical accelerations (m/s²), as the driver's adapter makes it."""
+    env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", config={"physical_actions": True, **(config or {})}).unwrapped
     obs, _ = env.reset(seed=0)
     return env, obs
 
@@ -47,12 +48,13 @@ def test_physical_accelerations_and_no_reversing():
 
 def test_site_is_observed_by_line_of_sight_in_the_true_world():
     env, obs = make({"ego": {"x": 20.0, "y": 0.0, "speed": 10.0}})
-    assert obs[EGO_FIELDS] == 0.0 and obs[EGO_FIELDS + 2] == NULL  # behind the bus corner
+    site = obs[EGO_FIELDS:]
+    assert site[SITE_SEEN] == 0.0 and site[PED_SEEN] == 0.0 and site[PED_X] == 0.0  # behind the bus corner: masked
     obs, *_ = env.step(np.array([0.0, 0.0]))  # x = 22
     assert obs[EGO_FIELDS] == 0.0
     for _ in range(3):
         obs, *_ = env.step(np.array([0.0, 0.0]))  # x = 28: past the line of sight at x = 27
-    assert obs[EGO_FIELDS] == 1.0 and obs[EGO_FIELDS + 1] == 0.0  # seen: nobody there
+    assert obs[EGO_FIELDS + SITE_SEEN] == 1.0 and obs[EGO_FIELDS + PED_SEEN] == 0.0  # seen: nobody there
 
 
 def test_a_present_pedestrian_steps_out_and_is_seen_leaving_the_bus_shadow():
@@ -62,11 +64,11 @@ def test_a_present_pedestrian_steps_out_and_is_seen_leaving_the_bus_shadow():
     seen_at = None
     for k in range(20):
         obs, *_ = env.step(np.array([-1.0, 0.0]))
-        if seen_at is None and obs[EGO_FIELDS + 1] == 1.0:
+        if seen_at is None and obs[EGO_FIELDS + PED_SEEN] == 1.0:
             seen_at = k
     assert ped.walking and ped.position[1] < 2.0  # walked from the right kerb towards the left
     assert seen_at is not None
-    assert obs[EGO_FIELDS + 2] == pytest.approx(39.0)
+    assert obs[EGO_FIELDS + PED_X] == pytest.approx(39.0)
 
 
 def test_conflict_when_driving_through_a_pedestrian_in_the_path():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from aif_traffic.agent.efe import pragmatic_value
-from aif_traffic.envs.gaze_lane import GazeLaneEnv
+from aif_traffic.envs.gaze_lane import STEERING_SEEN, GazeLaneEnv
 from aif_traffic.models.glance import belief_course, glance_noise
 from aif_traffic.models.timesharing import DL, TH, Y, TimesharingModel
 from aif_traffic.records import Observation
@@ -123,22 +123,25 @@ def test_lane_keeping_constant_favours_looking_only_in_the_paper_form(profile, f
 
 
 def test_gaze_lane_sensor_sees_better_the_longer_it_looks():
-    env = GazeLaneEnv(config={"glance_noise": [0.05, 0.005], "glance_acquisition": 0.5, "duration": 300.0})
+    env = GazeLaneEnv(config={"glance_noise": [0.05, 0.005], "glance_acquisition": 0.5, "duration": 300.0,
+                              "physical_actions": True})
     env.reset(seed=0)
     errors = {1: [], 5: []}
     for _ in range(60):
         for k in range(1, 7):
             obs, *_ = env.step(np.array([0.0, 0.0, 1.0]))
             if k in errors:
-                errors[k].append(obs[1] - env.vehicle.state[1])
-            assert obs[3] == -1000.0  # the disturbed steering angle is not seen
+                errors[k].append(env.reading[1] - env.vehicle.state[1])
+            assert obs[3] == 0.0 and obs[STEERING_SEEN] == 0.0  # the disturbed steering angle is not seen
         env.step(np.array([0.0, 0.0, 0.0]))
     first, settled = np.std(errors[1]), np.std(errors[5])
     assert first == pytest.approx(0.05 * 7.25, rel=0.3) and settled == pytest.approx(0.05 * 1.25, rel=0.3)
 
 
 def test_paper_profile_sensor_is_exact():
-    env = GazeLaneEnv(config={"duration": 10.0})
+    env = GazeLaneEnv(config={"duration": 10.0, "physical_actions": True})
     env.reset(seed=0)
-    obs, *_ = env.step(np.array([0.0, 0.0, 1.0]))
-    assert obs[1] == env.vehicle.state[1] and obs[3] == env.vehicle.state[3]  # highway-env frame, both
+    env.step(np.array([0.0, 0.0, 1.0]))
+    reading = env.reading
+    assert reading[1] == env.vehicle.state[1] and reading[3] == env.vehicle.state[3]  # highway-env frame, both
+    assert reading[STEERING_SEEN] == 1.0

@@ -1,7 +1,9 @@
 """The agent driving the ego of a plain gymnasium loop you wrote yourself.
 
-The env speaks highway-env's frame (y to the driver's right) and a flat observation vector; two
-helpers of the highway adapter translate to and from the agent's road-frame records.
+The env is built from the scenario file (``scenario=``) with physical commands (m/s², as the
+driver gives them); it speaks highway-env's frame (y to the driver's right) and a flat float32
+observation vector; two helpers of the highway adapter translate to and from the agent's
+road-frame records (y to the left, as in the CSVs).
 """
 
 from pathlib import Path
@@ -10,10 +12,11 @@ import gymnasium
 
 import aif_traffic  # noqa: F401  (registers aif_traffic/OccludedPedestrian-v0)
 from aif_traffic import load_scenario, make_agent
-from aif_traffic.adapters.highway import occlusion_action, occlusion_env_config, occlusion_observation
+from aif_traffic.adapters.highway import occlusion_action, occlusion_observation
 
-scenario = load_scenario(Path(__file__).resolve().parent.parent / "scenarios" / "occlusion_pedestrian.toml")
-env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", config=occlusion_env_config(scenario),
+path = Path(__file__).resolve().parent.parent / "scenarios" / "occlusion_pedestrian.toml"
+scenario = load_scenario(path)
+env = gymnasium.make("aif_traffic/OccludedPedestrian-v0", scenario=path, config={"physical_actions": True},
                      render_mode="rgb_array")
 agent = make_agent(scenario, seed=0)
 

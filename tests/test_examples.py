@@ -43,7 +43,19 @@ def test_sumo_traffic_example(tmp_path):
     assert float(re.search(r"slowest ([0-9.]+) m/s", out).group(1)) < 6.0
 
 
+def test_rl_loop_example(tmp_path):
+    out = run("rl_loop.py", tmp_path)
+    lines = dict(line.split(": ", 1) for line in out.strip().splitlines())
+    assert set(lines) == {"aif_traffic/OccludedPedestrianNormalized-v0", "aif_traffic/GazeLaneNormalized-v0"}
+    for env_id, fields in (("aif_traffic/OccludedPedestrianNormalized-v0", "(2, 14)"),
+                           ("aif_traffic/GazeLaneNormalized-v0", "(2, 11)")):
+        line = lines[env_id]
+        assert f"observations {fields} float32" in line and "4 episodes" in line and "lengths [10]" in line, line
+    occluded = float(re.search(r"mean return ([-0-9.]+)", lines["aif_traffic/OccludedPedestrianNormalized-v0"]).group(1))
+    assert 5.0 < occluded < 15.0  # about 1 per step at the speed limit (no pedestrian in 1c's 2 s)
+
+
 @pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.py")))
 def test_every_example_is_tested(name):
-    assert name in {"run_scenario.py", "own_loop.py", "custom_layout.py", "sumo_traffic.py"}, \
+    assert name in {"run_scenario.py", "own_loop.py", "custom_layout.py", "sumo_traffic.py", "rl_loop.py"}, \
         f"add a test for examples/{name}"

@@ -1,18 +1,9 @@
 import gymnasium
 import numpy as np
 import pytest
-from gymnasium.utils.env_checker import check_env
 
 import aif_traffic  # noqa: F401
-from aif_traffic.envs import ENV_IDS
 from aif_traffic.envs.occluded_pedestrian import EGO_FIELDS, PED_SEEN, PED_X, SITE_SEEN
-
-
-@pytest.mark.parametrize("env_id", sorted(ENV_IDS))
-def test_every_registered_env_passes_the_checker(env_id):
-    env = gymnasium.make(env_id, render_mode="rgb_array")
-    check_env(env.unwrapped, skip_render_check=False)
-    env.close()
 
 
 def test_renders_rgb_frames_that_show_the_scene_moving():

@@ -10,7 +10,7 @@ from highway_env import utils
 from highway_env.envs.common.abstract import AbstractEnv
 
 
-def _checked_action(action, shape: tuple[int, ...]) -> np.ndarray:
+def checked_action(action, shape: tuple[int, ...]) -> np.ndarray:
     """``action`` as a float array of ``shape``; a wrong shape, a non-number, NaN or inf is a ValueError."""
     try:
         a = np.asarray(action, dtype=float)
@@ -48,8 +48,11 @@ class SensorEnv(AbstractEnv):
     adapter) clipped to :meth:`observation_bounds` and cast to float32.  What the sensor does not
     see is 0 with a mask component 0 beside it (no sentinel values).
 
-    Subclasses build the scene in ``_reset``, give the bounds, apply a physical action in
-    ``_command`` and may hook ``_before_frame`` / ``_after_frame`` / ``_after_step``.
+    Subclasses build the scene in ``_reset``; define ``command_bounds()`` (the physical commands'
+    lower and upper bounds, one per action component), ``observation_bounds()`` (every observation
+    component's over the configured episode) and ``_sense()`` (the reading now, float64); apply a
+    physical action in ``_command``; and may hook ``_before_frame`` / ``_after_frame`` /
+    ``_after_step``.
     """
 
     reading: np.ndarray  # the last observation before clipping and the float32 cast (float64)
@@ -62,17 +65,10 @@ class SensorEnv(AbstractEnv):
         return config
 
     # -- spaces ---------------------------------------------------------------------------------
-    def command_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """The physical commands' lower and upper bounds, one per action component."""
-        raise NotImplementedError
-
     def scaled_commands(self) -> np.ndarray:
-        """Which action components are given in [-1, 1] when ``physical_actions`` is false (bool per component)."""
+        """Which action components are given in [-1, 1] when ``physical_actions`` is false (bool per
+        component; all by default)."""
         return np.ones(len(self.command_bounds()[0]), dtype=bool)
-
-    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Lower and upper bounds of every observation component over the configured episode."""
-        raise NotImplementedError
 
     def define_spaces(self) -> None:
         low, high = self.command_bounds()
@@ -106,7 +102,7 @@ class SensorEnv(AbstractEnv):
     def physical_action(self, action) -> np.ndarray:
         """An action of :attr:`action_space` as the physical command vector (float64), clipped."""
         space = self.action_space
-        a = np.clip(_checked_action(action, space.shape), space.low, space.high)
+        a = np.clip(checked_action(action, space.shape), space.low, space.high)
         if self.config["physical_actions"]:
             return a
         scaled = self.scaled_commands()
@@ -138,10 +134,6 @@ class SensorEnv(AbstractEnv):
         self.reading = np.asarray(self._sense(), dtype=np.float64)
         space = self.observation_space
         return np.clip(self.reading, space.low, space.high).astype(np.float32)
-
-    def _sense(self) -> np.ndarray:
-        """The sensor's reading now (float64, the observation's layout)."""
-        raise NotImplementedError
 
     def _command(self, action: np.ndarray) -> None:
         self.vehicle.act(action)

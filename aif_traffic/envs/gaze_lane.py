@@ -45,7 +45,7 @@ from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
-from aif_traffic.envs.common import SensorEnv, _checked_action, scale_command
+from aif_traffic.envs.common import SensorEnv, checked_action, scale_command
 from aif_traffic.geometry import lane_half_width
 from aif_traffic.kinematics import step_bicycle
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
@@ -246,8 +246,8 @@ class GazeLaneNormalizedEnv(GazeLaneEnv):
         rate (rad/s), gaze]``; anything else is a ValueError."""
         if not isinstance(action, dict) or set(action) != {"motion", "gaze"}:
             raise ValueError(f"action must be a dict {{'motion': 2 numbers in [-1, 1], 'gaze': 0 or 1}}, got {action!r}")
-        motion = np.clip(_checked_action(action["motion"], (2,)), -1.0, 1.0)
-        gaze = _checked_action(action["gaze"], (1,))[0]
+        motion = np.clip(checked_action(action["motion"], (2,)), -1.0, 1.0)
+        gaze = checked_action(action["gaze"], (1,))[0]
         if gaze not in (0.0, 1.0):
             raise ValueError(f"action must have gaze 0 or 1, got {action['gaze']!r}")
         low, high = self.command_bounds()

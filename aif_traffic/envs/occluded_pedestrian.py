@@ -34,7 +34,6 @@ terminated at the first contact, truncated at ``duration``.
 from __future__ import annotations
 
 import numpy as np
-from gymnasium import spaces
 from highway_env import utils
 from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork

@@ -161,3 +161,13 @@ def test_the_normalised_variant_takes_a_discrete_gaze():
             env.step(bad)
     with pytest.raises(ValueError, match="actions in \\[-1, 1\\]"):
         gymnasium.make(OCCLUDED_N, config={"physical_actions": True})
+
+
+def test_scale_command_keeps_zero_as_no_command_and_maps_the_ends():
+    from aif_traffic.envs.common import scale_command
+
+    low, high = np.array([-6.0, -0.1, 1.0]), np.array([3.0, 0.1, 3.0])
+    np.testing.assert_allclose(scale_command([-1.0, -1.0, -1.0], low, high), [-6.0, -0.1, 1.0])
+    np.testing.assert_allclose(scale_command([1.0, 1.0, 1.0], low, high), [3.0, 0.1, 3.0])
+    np.testing.assert_allclose(scale_command([0.0, 0.0, 0.0], low, high), [0.0, 0.0, 2.0])  # a range without 0: linear
+    np.testing.assert_allclose(scale_command([-0.5, 0.25, 0.5], low, high), [-3.0, 0.025, 2.5])

@@ -38,9 +38,9 @@ class SensorEnv(AbstractEnv):
     ``policy_frequency`` times a second with ``simulation_frequency // policy_frequency``
     simulation frames per step, for ``duration`` seconds (then ``truncated``).
 
-    Actions: with ``physical_actions`` false (the default, gymnasium's convention) a float32 Box in
-    [-1, 1] for each command :meth:`scaled_commands` marks, mapped by :func:`scale_command` onto
-    :meth:`command_bounds` (0 is no command), the other components as they are; with
+    Actions: with ``physical_actions`` false (the default, gymnasium's convention) a float32 Box
+    [-1, 1]ⁿ mapped onto the physical commands by :meth:`from_normalized` (by default
+    :func:`scale_command` onto ``command_bounds()``: 0 is no command); with
     ``physical_actions`` true (what the highway adapter sets for the driver) a float64 Box of the
     physical commands themselves (m/s², rad/s).  Either way the action is clipped to its space.
 
@@ -65,19 +65,16 @@ class SensorEnv(AbstractEnv):
         return config
 
     # -- spaces ---------------------------------------------------------------------------------
-    def scaled_commands(self) -> np.ndarray:
-        """Which action components are given in [-1, 1] when ``physical_actions`` is false (bool per
-        component; all by default)."""
-        return np.ones(len(self.command_bounds()[0]), dtype=bool)
+    def from_normalized(self, u: np.ndarray) -> np.ndarray:
+        """Normalised commands ``u`` in [-1, 1]ⁿ as the physical command vector (float64)."""
+        return scale_command(u, *self.command_bounds())
 
     def define_spaces(self) -> None:
         low, high = self.command_bounds()
         if self.config["physical_actions"]:
             self.action_space = spaces.Box(low=low, high=high, dtype=np.float64)
         else:
-            scaled = self.scaled_commands()
-            self.action_space = spaces.Box(low=np.where(scaled, -1.0, low).astype(np.float32),
-                                           high=np.where(scaled, 1.0, high).astype(np.float32), dtype=np.float32)
+            self.action_space = spaces.Box(low=-1.0, high=1.0, shape=low.shape, dtype=np.float32)
         low, high = self.observation_bounds()  # float32 of the bounds: the observation is clipped to them
         self.observation_space = spaces.Box(low=low.astype(np.float32), high=high.astype(np.float32), dtype=np.float32)
 
@@ -105,8 +102,7 @@ class SensorEnv(AbstractEnv):
         a = np.clip(checked_action(action, space.shape), space.low, space.high)
         if self.config["physical_actions"]:
             return a
-        scaled = self.scaled_commands()
-        return np.where(scaled, scale_command(a, *self.command_bounds()), a)
+        return self.from_normalized(a)
 
     def step(self, action):
         if self.road is None or self.vehicle is None:

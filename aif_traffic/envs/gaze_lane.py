@@ -11,10 +11,11 @@ A highway-env scenario entirely in highway-env's own frame: x forward, y to the 
 observations alike (the road frame, y to the left, is the adapter's:
 :mod:`aif_traffic.adapters.frames`; the CSVs' y is the mirror, y to the left).  The ego is a
 kinematic bicycle (:func:`aif_traffic.kinematics.step_bicycle`) driven by ``[acceleration,
-steering rate, gaze]``: by default a float32 Box ``[-1, 1] × [-1, 1] × [0, 1]``, the first two scaled
-onto ``acceleration_range`` and ``steering_rate_range`` (0 is no command), with ``physical_actions``
-the commands in m/s² and rad/s (the driver's, through the highway adapter); the gaze is on the road
-for the next observation when >= 0.5 (:class:`GazeLaneNormalizedEnv` takes it as a discrete 0 / 1).
+steering rate, gaze]``: by default a float32 Box [-1, 1]³, the first two scaled onto
+``acceleration_range`` and ``steering_rate_range`` (0 is no command) and the gaze on the road for
+the next observation when >= 0; with ``physical_actions`` the commands in m/s² and rad/s and the
+gaze on the road when >= 0.5 of [0, 1] (the driver's, through the highway adapter);
+:class:`GazeLaneNormalizedEnv` takes the gaze as a discrete 0 / 1.
 White noise of intensity ``steering_noise`` (rad/s) disturbs the steering angle in every simulation
 step.  The env's own sensor applies the gaze mask: while the gaze is off the road, the position,
 heading and steering angle are 0 and masked (``gaze`` 0); speed, acceleration, steering rate, the
@@ -117,8 +118,11 @@ class GazeLaneEnv(SensorEnv):
         return (np.array([c["acceleration_range"][0], c["steering_rate_range"][0], 0.0], dtype=float),
                 np.array([c["acceleration_range"][1], c["steering_rate_range"][1], 1.0], dtype=float))
 
-    def scaled_commands(self) -> np.ndarray:
-        return np.array([True, True, False])  # the gaze stays a [0, 1] switch
+    def from_normalized(self, u: np.ndarray) -> np.ndarray:
+        """``[u_a, u_w, u_gaze]`` in [-1, 1]³ as ``[acceleration (m/s²), steering rate (rad/s), gaze]``:
+        the first two by :func:`scale_command`, the gaze 1 (on road) when ``u_gaze >= 0``, else 0."""
+        low, high = self.command_bounds()
+        return np.append(scale_command(u[:2], low[:2], high[:2]), float(u[2] >= 0.0))
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Bounds that hold over the configured episode: with T = ``duration``, A the largest

@@ -137,11 +137,13 @@ def test_actions_in_minus_one_one_scale_onto_the_physical_range_with_zero_as_no_
     env = gymnasium.make(GAZE_LANE, scenario="timesharing_vts")  # acceleration in [-6, 3] m/s², steering rate ±0.1 rad/s
     base = env.unwrapped
     env.reset(seed=0)
-    assert env.action_space == gymnasium.spaces.Box(np.array([-1, -1, 0], np.float32), 1.0, dtype=np.float32)
+    assert env.action_space == gymnasium.spaces.Box(-1.0, 1.0, (3,), dtype=np.float32)  # symmetric, gaze included
     np.testing.assert_allclose(base.physical_action([-1.0, 1.0, 1.0]), [-6.0, 0.1, 1.0])
-    np.testing.assert_allclose(base.physical_action([0.5, -0.5, 0.0]), [1.5, -0.05, 0.0])
-    assert list(base.physical_action([0.0, 0.0, 1.0])) == [0.0, 0.0, 1.0]
-    np.testing.assert_allclose(base.physical_action([4.0, -9.0, 1.0]), [3.0, -0.1, 1.0])  # clipped
+    np.testing.assert_allclose(base.physical_action([0.5, -0.5, -0.1]), [1.5, -0.05, 0.0])  # gaze off below 0
+    assert list(base.physical_action([0.0, 0.0, 0.0])) == [0.0, 0.0, 1.0]
+    np.testing.assert_allclose(base.physical_action([4.0, -9.0, -1.0]), [3.0, -0.1, 0.0])  # clipped
+    obs, *_ = env.step(np.array([0.0, 0.0, -0.5], np.float32))
+    assert obs[GAZE] == 0.0
     physical = gymnasium.make(GAZE_LANE, scenario="timesharing_vts", config={"physical_actions": True})
     np.testing.assert_array_equal(physical.action_space.low, [-6.0, -0.1, 0.0])
 
@@ -153,7 +155,7 @@ def test_the_normalised_variant_takes_a_discrete_gaze():
     assert env.action_space["motion"] == gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
     env.reset(seed=0)
     obs, *_ = env.step({"motion": np.array([1.0, 0.0], np.float32), "gaze": 1})
-    assert obs[GAZE] == 1.0 and env.unwrapped.vehicle.command[0] == 3.0
+    assert obs[GAZE] == 1.0 and env.unwrapped.vehicle.command[0] == 3.0 and env.unwrapped.vehicle.command[1] == 0.0
     obs, *_ = env.step({"motion": np.zeros(2, np.float32), "gaze": np.int64(0)})
     assert obs[GAZE] == 0.0
     for bad in ([0.0, 0.0, 1.0], {"motion": [0.0, 0.0], "gaze": 0.5}, {"motion": [0.0], "gaze": 1}):

@@ -12,8 +12,10 @@ GazeLane-v0's: a 3 m lane for 30 s).
 
 The env comes wrapped in ``TimeLimit(duration × policy_frequency steps)``, so that
 ``env.spec.max_episode_steps`` is the episode's length (50 for occlusion_1c, 150 for
-timesharing_vts); the registry's spec leaves it None because it depends on the scenario.  A bad
-scenario raises its one-line :class:`~aif_traffic.scenario.ScenarioError`.
+timesharing_vts); the registry's spec leaves it None because it depends on the scenario.  (A
+config changed at ``reset(options={"config": ...})`` leaves the TimeLimit as it was; the env still
+truncates itself at its new ``duration``.)  A bad scenario raises its one-line
+:class:`~aif_traffic.scenario.ScenarioError`.
 """
 
 from __future__ import annotations

@@ -56,6 +56,7 @@ def test_a_scenario_by_path_and_the_time_limit_truncates_at_its_duration(tmp_pat
     path.write_text((SCENARIOS / "occlusion_1c.toml").read_text().replace("duration = 10.0", "duration = 1.0"))
     env = gymnasium.make(OCCLUDED, scenario=str(path))
     assert env.spec.max_episode_steps == 5
+    assert gymnasium.make(OCCLUDED, scenario=load_scenario(path)).spec.max_episode_steps == 5  # a loaded Scenario too
     env.reset(seed=0)
     ends = [env.step(np.zeros(2, dtype=np.float32))[3] for _ in range(5)]
     assert ends == [False] * 4 + [True]

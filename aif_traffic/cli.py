@@ -119,18 +119,36 @@ def cmd_animate(args) -> int:
     return 0
 
 
+def _figure_format(out: str | None, fmt: str | None) -> str:
+    """The format of a figure file: --out's suffix (png, pdf or svg) if --out is given, else --format, else png."""
+    from aif_traffic.figure_style import FORMATS
+
+    if out is None:
+        return fmt or "png"
+    suffix = Path(out).suffix.lower().lstrip(".")
+    if suffix not in FORMATS:
+        raise ScenarioError("--out", "", "a file name ending in .png, .pdf or .svg", out)
+    if fmt is not None and fmt != suffix:
+        raise ScenarioError("--format", "", f"the format of --out ({suffix})", fmt)
+    return suffix
+
+
 def cmd_plot(args) -> int:
     from aif_traffic import io, plots
     from aif_traffic.runner import BASE_COLUMNS
 
-    runs = [(Path(p).stem if len(args.runs) == 1 else str(Path(p).with_suffix("")), io.read_csv(p, BASE_COLUMNS)[1])
-            for p in args.runs]
-    out = args.out or str(Path(args.runs[0]).with_suffix(".png"))
+    if args.label and len(args.label) != len(args.runs):
+        raise ScenarioError("--label", "", f"one --label per CSV ({len(args.runs)})", found=str(len(args.label)))
+    fmt = _figure_format(args.out, args.format)
+    labels = args.label or [plots.run_label(p) for p in args.runs]
+    runs = [(label, io.read_csv(p, BASE_COLUMNS)[1]) for label, p in zip(labels, args.runs)]
+    out = args.out or str(Path(args.runs[0]).with_suffix(f".{fmt}"))
     _writable_file(out, "--out")
     if len(runs) == 1:
-        print(plots.plot_occlusion_run(runs[0][1], out, title=str(Path(args.runs[0]))))
+        fig = plots.occlusion_figure([runs[0][1]], title=labels[0], label=labels[0])
     else:
-        print(plots.plot_runs(runs, out))
+        fig = plots.runs_figure(runs, title=f"{len(runs)} runs")
+    print(plots.save_figure(fig, out, args.dpi))
     return 0
 
 
@@ -172,7 +190,8 @@ def cmd_reproduce(args) -> int:
     io.output_dir(args.out)
     parts = {"1": (1,), "2": (2,), "all": (1, 2)}[args.scenario]
     result = reproduce(scen_dir, Path(args.out), quick=args.quick, workers=args.workers or os.cpu_count() or 1,
-                       progress=None if args.quiet else _progress, parts=parts, seeds=args.seeds)
+                       progress=None if args.quiet else _progress, parts=parts, seeds=args.seeds, fmt=args.format,
+                       dpi=args.dpi)
     for f in result["figures"]:
         print(f)
     print(result["summary"])
@@ -292,6 +311,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = p.add_subparsers(dest="command", required=True)
 
+    def add_figure_options(q, shown: str, default: str | None = None):
+        from aif_traffic.figure_style import DEFAULT_DPI, FORMATS
+
+        q.add_argument("--format", choices=FORMATS, default=default, help=f"figure file format (default: {shown}); "
+                       "pdf and svg keep lines and text as vectors")
+        q.add_argument("--dpi", type=_int_in(20, 1200, "dots per inch"), default=DEFAULT_DPI,
+                       help=f"resolution of PNGs and of the colour maps inside a PDF or SVG (default: {DEFAULT_DPI})")
+
     def add_set(q):
         q.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                        help="override a scenario key, e.g. --set belief.p_pedestrian=0.05")
@@ -311,9 +338,13 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5)
     q.set_defaults(func=cmd_animate)
 
-    q = sub.add_parser("plot", help="plot trajectory CSVs")
-    q.add_argument("runs", nargs="+")
-    q.add_argument("--out", default=None)
+    q = sub.add_parser("plot", help="plot trajectory CSVs (one: Fig. 3's panels; several: overlaid)")
+    q.add_argument("runs", nargs="+", metavar="RUN.csv")
+    q.add_argument("--out", default=None, help="the figure file, .png, .pdf or .svg (default: the first CSV's name "
+                   "with --format's suffix)")
+    q.add_argument("--label", action="append", default=[], metavar="NAME",
+                   help="a legend name per CSV, in order (default: '<scenario> seed <k>' from its JSON sidecar)")
+    add_figure_options(q, "png, or --out's suffix")
     q.set_defaults(func=cmd_plot)
 
     q = sub.add_parser("epistemic-map", help="the paper's Fig. 7: epistemic value over ego positions")
@@ -332,6 +363,7 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--scenarios", default=None, help="folder of the paper's scenario files (default: the shipped ones)")
     q.add_argument("--workers", type=WORKERS, default=None)
     q.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_figure_options(q, "png", default="png")
     q.set_defaults(func=cmd_reproduce)
 
     q = sub.add_parser("batch", help="scenarios x seeds x grid values; resumes; local processes or Dask")

@@ -96,59 +96,77 @@ def scenario2_jobs(scenario_dir: Path, out_dir: Path, seeds: range, quick: bool)
     return jobs
 
 
-def scenario1_figures(runs: dict, scenario_dir: Path, out_dir: Path) -> list[Path]:
+def _seed_rows(results: list) -> list[list[dict]]:
+    """The rows of every seed's CSV of one sim, in seed order."""
+    return [io.read_csv(csv)[1] for _, csv, _ in results]
+
+
+def scenario1_figures(runs: dict, scenario_dir: Path) -> dict[str, object]:
+    """Figs 3-7 as matplotlib figures, by file stem: Figs 3-6 over every seed that ran (the mean
+    and the min-max band), Fig. 7 the epistemic map of sim 1c."""
     from aif_traffic import plots
     from aif_traffic.affordance import epistemic_affordance
 
-    fig_dir = out_dir / "figures"
-    first = {sim: io.read_csv(runs[sim][0][1])[1] for sim in SCENARIO_1}
+    seeds = {sim: _seed_rows(runs[sim]) for sim in SCENARIO_1}
     titles = {"1a": "Sim 1a: straight only, 20 % prior", "1b": "Sim 1b: straight only, 0 % prior (false certainty)",
               "1c": "Sim 1c: lateral movement, 20 % prior", "1d": "Sim 1d: lateral movement, 0 % prior (grey: 1c)"}
-    figures = [
-        plots.plot_occlusion_run(first["1a"], fig_dir / "fig3_sim1a.png", titles["1a"]),
-        plots.plot_occlusion_run(first["1b"], fig_dir / "fig4_sim1b.png", titles["1b"]),
-        plots.plot_occlusion_run(first["1c"], fig_dir / "fig5_sim1c.png", titles["1c"], lateral=True),
-        plots.plot_occlusion_run(first["1d"], fig_dir / "fig6_sim1d.png", titles["1d"], lateral=True,
-                                 reference=first["1c"], reference_label="1c"),
-    ]
+    figures = {
+        "fig3_sim1a": plots.occlusion_figure(seeds["1a"], titles["1a"], "1a"),
+        "fig4_sim1b": plots.occlusion_figure(seeds["1b"], titles["1b"], "1b"),
+        "fig5_sim1c": plots.occlusion_figure(seeds["1c"], titles["1c"], "1c", lateral=True),
+        "fig6_sim1d": plots.occlusion_figure(seeds["1d"], titles["1d"], "1d", lateral=True, reference=seeds["1c"],
+                                             reference_label="1c"),
+    }
     s1c = load_scenario(scenario_dir / SCENARIO_1["1c"])
     amap = epistemic_affordance(s1c, np.arange(0.0, 45.01, 0.5), np.linspace(-1.5, 1.5, 25))
-    figures.append(plots.plot_affordance(amap, s1c, fig_dir / "fig7_epistemic_map.png"))
+    figures["fig7_epistemic_map"] = plots.affordance_figure(amap, s1c)
     return figures
 
 
-def scenario2_figures(runs: dict, scenario_dir: Path, out_dir: Path, quick: bool) -> list[Path]:
+def scenario2_figures(runs: dict, scenario_dir: Path, quick: bool) -> dict[str, object]:
+    """Figs 8-14 as matplotlib figures, by file stem.  Figs 8 and 12 show one run each (seed 0:
+    a mean over seeds would blur the glances, which fall at different times); Figs 9, 11, 13 and
+    14 pool every seed."""
     from aif_traffic import plots
     from aif_traffic.tradeoff import tradeoffs
 
-    fig_dir = out_dir / "figures"
     first = {sim: io.read_csv(runs[sim][0][1])[1] for sim in SCENARIO_2}
+    seed0 = {sim: runs[sim][0][0] for sim in SCENARIO_2}
     metrics = {sim: [r[2] for r in runs[sim]] for sim in SCENARIO_2}
-    figures = [
-        plots.plot_timesharing_runs([("baseline (gaze 0)", first["baseline"]), ("VTS (gaze -7)", first["vts"])],
-                                    fig_dir / "fig8_sim2a.png", "Sim 2a: baseline vs visual time sharing"),
-        plots.plot_metric_groups({"baseline": metrics["baseline"], "VTS": metrics["vts"]},
-                                 [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"),
-                                  ("steering_reversals", "steering reversals")],
-                                 fig_dir / "fig9_sim2a_metrics.png", "Sim 2a: vehicle control, baseline vs VTS"),
-        plots.plot_tradeoff(tradeoffs(scenario_dir / SCENARIO_2["vts"]), fig_dir / "fig10_glance_tradeoff.png"),
-        plots.plot_metric_groups({"wide 3 m": metrics["vts"], "narrow 2.5 m": metrics["narrow"]},
-                                 [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"),
-                                  ("steering_reversals", "steering reversals"),
-                                  ("mean_offroad_glance", "mean off-road glance [s]"),
-                                  ("offroad_glances", "off-road glances / min")],
-                                 fig_dir / "fig11_sim2b_lane_width.png", "Sim 2b: lane width"),
-        plots.plot_value_decomposition([("wide (3 m)", first["vts"]), ("narrow (2.5 m)", first["narrow"])],
-                                       fig_dir / "fig12_value_decomposition.png"),
-    ]
+    figures = {
+        "fig8_sim2a": plots.timesharing_figure(
+            [(f"baseline (gaze 0), seed {seed0['baseline']}", first["baseline"]),
+             (f"VTS (gaze -7), seed {seed0['vts']}", first["vts"])], "Sim 2a: baseline vs visual time sharing"),
+        "fig9_sim2a_metrics": plots.metric_groups_figure(
+            {"baseline": metrics["baseline"], "VTS": metrics["vts"]},
+            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), ("steering_reversals", "steering reversals [steps per run]")],
+            "Sim 2a: vehicle control, baseline vs VTS"),
+        "fig10_glance_tradeoff": plots.tradeoff_figure(tradeoffs(scenario_dir / SCENARIO_2["vts"]),
+                                                       "Sim 2a: one-step value of eyes on vs off the road (VTS driver)"),
+        "fig11_sim2b_lane_width": plots.metric_groups_figure(
+            {"wide 3 m": metrics["vts"], "narrow 2.5 m": metrics["narrow"]},
+            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), ("steering_reversals", "steering reversals [steps per run]"),
+             ("mean_offroad_glance", "mean off-road glance [s]"), ("offroad_glances", "off-road glances [1/min]")],
+            "Sim 2b: lane width"),
+        "fig12_value_decomposition": plots.value_decomposition_figure(
+            [(f"wide (3 m), seed {seed0['vts']}", first["vts"]), (f"narrow (2.5 m), seed {seed0['narrow']}", first["narrow"])],
+            title="Sim 2b: gaze and the selected policy's pragmatic and epistemic value, last 15 s"),
+    }
     gaze, sds = HEATMAP_GAZE[quick], HEATMAP_SPEED_STD[quick]
-    speed = np.array([[np.mean([r[2]["mean_speed"] for r in runs[f"heatmap/gaze{g:g}_speedstd{sd:g}"]]) for sd in sds]
-                      for g in gaze])
-    glance = np.array([[np.mean([r[2]["mean_offroad_glance"] for r in runs[f"heatmap/gaze{g:g}_speedstd{sd:g}"]])
-                        for sd in sds] for g in gaze])
-    figures.append(plots.plot_heatmaps(gaze, sds, speed, glance, fig_dir / "fig13_heatmap.png"))
-    figures.append(glance_figure(runs, demand_stretches(runs, scenario_dir), fig_dir / "fig14_glance_histograms.png"))
+    cells = [[runs[f"heatmap/gaze{g:g}_speedstd{sd:g}"] for sd in sds] for g in gaze]
+    speed = np.array([[np.mean([r[2]["mean_speed"] for r in cell]) for cell in row] for row in cells])
+    glance = np.array([[np.mean([r[2]["mean_offroad_glance"] for r in cell]) for cell in row] for row in cells])
+    figures["fig13_heatmap"] = plots.heatmap_figure(gaze, sds, speed, glance, seeds_per_cell=len(cells[0][0]))
+    figures["fig14_glance_histograms"] = glance_figure(runs, demand_stretches(runs, scenario_dir))
     return figures
+
+
+def save_figures(figures: dict[str, object], fig_dir: Path, fmt: str = "png", dpi: int | None = None) -> list[Path]:
+    """Each figure as ``fig_dir/<stem>.<fmt>`` (png, pdf or svg) at ``dpi`` (default
+    :data:`aif_traffic.plots.DEFAULT_DPI`); closes them."""
+    from aif_traffic import plots
+
+    return [plots.save_figure(fig, fig_dir / f"{stem}.{fmt}", dpi or plots.DEFAULT_DPI) for stem, fig in figures.items()]
 
 
 def demand_stretches(runs: dict, scenario_dir: Path) -> list[list]:
@@ -178,9 +196,10 @@ def _stretch_label(stretch) -> str:
     return f"{stretch.name}: x {stretch.from_x:g}-{stretch.to_x:g} m, {stretch.width:g} m"
 
 
-def glance_figure(runs: dict, stretches: list[list], out: Path) -> Path:
+def glance_figure(runs: dict, stretches: list[list]):
     """Fig. 14: glance durations of the paper's time sharing (sim 2a) and of the demand sim's
-    stretches (the glance profile), pooled over seeds, beside the human reference bands."""
+    stretches (the glance profile), pooled over seeds, beside the human reference bands (a
+    matplotlib figure)."""
     from aif_traffic import plots
 
     groups = [("paper VTS (sim 2a)", *_pooled_glances(runs["vts"]))]
@@ -190,7 +209,7 @@ def glance_figure(runs: dict, stretches: list[list], out: Path) -> Path:
         groups.append((f"demand, {_stretch_label(first)}", np.concatenate([st.onroad for st in per_seed]),
                        np.concatenate([st.offroad for st in per_seed]),
                        sum(st.off_steps for st in per_seed) / steps if steps else float("nan")))
-    return plots.plot_glance_histograms(groups, out, f"Glance durations over {len(stretches)} seeds (30 s runs)")
+    return plots.glance_histogram_figure(groups, f"Glance durations over {len(stretches)} seeds (30 s runs)")
 
 
 def stretch_table(stretches: list[list]) -> tuple[list[str], list[list[str]], list[dict]]:
@@ -247,8 +266,9 @@ def stretch_comparisons(stretches: list[list]) -> tuple[list[str], list[list[str
 
 def reproduce(scenario_dir: Path, out_dir: Path, quick: bool = True, workers: int = 2,
               progress: Callable[[int, int], None] | None = None, parts: tuple[int, ...] = (1, 2),
-              seeds: int | None = None) -> dict:
-    """Run the paper's simulations (``parts``: 1 and/or 2), draw their figures, write the tables.
+              seeds: int | None = None, fmt: str = "png", dpi: int | None = None) -> dict:
+    """Run the paper's simulations (``parts``: 1 and/or 2), draw their figures (``DIR/figures/*.<fmt>``,
+    png, pdf or svg, at ``dpi``), write the tables.
 
     Returns {"runs": {...}, "figures": [...], "summary": path of summary.md}.
     """
@@ -262,10 +282,10 @@ def reproduce(scenario_dir: Path, out_dir: Path, quick: bool = True, workers: in
     figures: list[Path] = []
     tables = []
     if 1 in parts:
-        figures += scenario1_figures(runs, scenario_dir, out_dir)
+        figures += save_figures(scenario1_figures(runs, scenario_dir), out_dir / "figures", fmt, dpi)
         tables.append(("Scenario 1", _table({sim: runs[sim] for sim in SCENARIO_1}, METRICS_1)))
     if 2 in parts:
-        figures += scenario2_figures(runs, scenario_dir, out_dir, quick)
+        figures += save_figures(scenario2_figures(runs, scenario_dir, quick), out_dir / "figures", fmt, dpi)
         tables.append(("Scenario 2", _table({sim: runs[sim] for sim in SCENARIO_2}, METRICS_2)))
         tables.append(("Scenario 2 comparisons", comparison_table(runs)))
         stretches = demand_stretches(runs, scenario_dir)

@@ -83,3 +83,19 @@ def compare_paired(a, b) -> PairedComparison:
         res = stats.ttest_rel(b, a)
         t, p, dz = float(res.statistic), float(res.pvalue), diff / sd
     return PairedComparison(mean_a, mean_b, diff, t, p, dz, d.size, above, below)
+
+
+def mean_ci(values, level: float = 0.95) -> tuple[float, float, int]:
+    """(mean, half-width of its ``level`` confidence interval, n) of one sample, seeds as
+    independent draws: Student's t with n - 1 degrees of freedom, half-width t_q · s / √n.
+
+    NaN values are dropped; the half-width is NaN below two values and 0 when they are all equal.
+    """
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if not v.size:
+        return math.nan, math.nan, 0
+    if v.size < 2:
+        return float(v[0]), math.nan, 1
+    q = float(stats.t.ppf(0.5 + level / 2.0, v.size - 1))
+    return float(np.mean(v)), q * float(np.std(v, ddof=1)) / math.sqrt(v.size), int(v.size)

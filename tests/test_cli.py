@@ -54,10 +54,12 @@ def test_epistemic_map_is_high_only_beyond_the_line_of_sight(scenarios_dir):
 
 def test_reproduce_quick_writes_figures_and_summary(tmp_path, scenarios_dir):
     proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", "reproduce", "--quick", "--quiet", "--scenario", "1",
-                           "--scenarios", str(scenarios_dir), "--out", str(tmp_path)], capture_output=True, text=True)
+                           "--scenarios", str(scenarios_dir), "--out", str(tmp_path), "--format", "pdf", "--dpi", "72"],
+                          capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    figs = sorted(p.name for p in (tmp_path / "figures").glob("*.png"))
-    assert figs == ["fig3_sim1a.png", "fig4_sim1b.png", "fig5_sim1c.png", "fig6_sim1d.png", "fig7_epistemic_map.png"]
+    figs = sorted(p.name for p in (tmp_path / "figures").iterdir())
+    assert figs == ["fig3_sim1a.pdf", "fig4_sim1b.pdf", "fig5_sim1c.pdf", "fig6_sim1d.pdf", "fig7_epistemic_map.pdf"]
+    assert all((tmp_path / "figures" / f).read_bytes()[:4] == b"%PDF" for f in figs)
     assert len(list(tmp_path.glob("occlusion_1*/highway/seed*.csv"))) == 12
     summary = (tmp_path / "summary.md").read_text()
     assert "### Scenario 1" in summary and "| 1c | 3 |" in summary and "| 1d | 3 |" in summary

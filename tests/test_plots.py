@@ -51,7 +51,7 @@ def test_reproduce_splits_the_demand_sim_by_stretch(tmp_path, scenarios_dir):
     shorter = next(r for r in csv_rows if r["claim"] == "off-road glances shorter")
     assert shorter["section - outside"] < 0 and shorter["seeds in that direction"] == 2
     assert len(comparisons) == 5
-    out = glance_figure(runs, stretches, tmp_path / "fig14.png")
+    out = plots.save_figure(glance_figure(runs, stretches), tmp_path / "fig14.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -27,7 +27,7 @@ from matplotlib.patches import Polygon  # noqa: E402
 
 from aif_traffic import geometry  # noqa: E402
 from aif_traffic.affordance import AffordanceMap  # noqa: E402
-from aif_traffic.figure_style import COLOUR_MAP, DEFAULT_DPI, FORMATS, LINESTYLES, PALETTE  # noqa: E402,F401
+from aif_traffic.figure_style import COLOUR_MAP, DEFAULT_DPI, FORMATS, LINESTYLES, PALETTE  # noqa: E402
 from aif_traffic.scenario import Scenario  # noqa: E402
 from aif_traffic.stats import mean_ci  # noqa: E402
 
@@ -167,10 +167,10 @@ def runs_figure(runs: Sequence[tuple[str, Sequence[dict]]], title: str = ""):
     for ax, (_, ylabel) in zip(axes, panels):
         ax.set_ylabel(ylabel, fontsize=8)
         ax.grid(alpha=0.3)
-    _unique_legend(fig, axes[:1], fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1.0), ncol=min(len(runs), 3))
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(title or f"{len(runs)} runs", y=1.0 + 0.02 * ((len(runs) + 2) // 3))
-    fig.tight_layout(rect=(0, 0, 1, 0.97 - 0.02 * ((len(runs) + 2) // 3)))
+    fig.suptitle(title or f"{len(runs)} runs")
+    fig.tight_layout(rect=(0, 0, 1, 0.955 - 0.022 * ((len(runs) + 2) // 3)))  # room for the legend's rows
+    _unique_legend(fig, axes[:1], fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 0.965), ncol=min(len(runs), 3))
     return fig
 
 

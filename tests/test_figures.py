@@ -293,3 +293,11 @@ def test_plot_refuses_bad_labels_and_formats_in_one_line(tmp_path, capsys, args,
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and message in err
     assert not list(tmp_path.glob("x.*")) and not list(tmp_path.rglob("*.png"))
+
+
+def test_the_figures_of_plot_are_print_ready_too():
+    one = plots.occlusion_figure([_rows(0, 11)], title="occlusion_1a seed 0", label="occlusion_1a seed 0")
+    several = plots.runs_figure([("a", _rows(0, 11)), ("b", _rows(1, 11))])
+    assert figure_problems(one) == [] and figure_problems(several) == []
+    assert [t.get_text() for t in several.legends[0].get_texts()] == ["a", "b"]
+    plt.close(one), plt.close(several)

@@ -13,7 +13,6 @@ and text on coloured cells black or white, whichever contrasts more with the cel
 
 from __future__ import annotations
 
-import json
 import warnings
 from pathlib import Path
 from typing import Sequence
@@ -63,9 +62,11 @@ def save_figure(fig, out: str | Path, dpi: int = DEFAULT_DPI) -> Path:
 def run_label(csv_path: str | Path) -> str:
     """A run's short name for legends and titles: ``<scenario> seed <k>`` from its JSON sidecar,
     else ``<scenario folder> <stem>`` of an ``<out>/<scenario>/<backend>/seed<k>.csv`` path, else the stem."""
+    from aif_traffic.io import read_sidecar
+
     path = Path(csv_path)
     try:
-        side = json.loads(path.with_suffix(".json").read_text(encoding="utf-8"))
+        side = read_sidecar(path)
         return f"{side['scenario']['name']} seed {int(side['seed'])}"
     except (OSError, ValueError, KeyError, TypeError):  # no or an unreadable sidecar: the path names the run
         parts = path.with_suffix("").parts

@@ -24,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from aif_traffic import geometry  # noqa: E402
+from aif_traffic import geometry, io  # noqa: E402
 from aif_traffic.affordance import AffordanceMap  # noqa: E402
 from aif_traffic.figure_style import COLOUR_MAP, DEFAULT_DPI, FORMATS, LINESTYLES, PALETTE  # noqa: E402
 from aif_traffic.scenario import Scenario  # noqa: E402
@@ -62,11 +62,9 @@ def save_figure(fig, out: str | Path, dpi: int = DEFAULT_DPI) -> Path:
 def run_label(csv_path: str | Path) -> str:
     """A run's short name for legends and titles: ``<scenario> seed <k>`` from its JSON sidecar,
     else ``<scenario folder> <stem>`` of an ``<out>/<scenario>/<backend>/seed<k>.csv`` path, else the stem."""
-    from aif_traffic.io import read_sidecar
-
     path = Path(csv_path)
     try:
-        side = read_sidecar(path)
+        side = io.read_sidecar(path)
         return f"{side['scenario']['name']} seed {int(side['seed'])}"
     except (OSError, ValueError, KeyError, TypeError):  # no or an unreadable sidecar: the path names the run
         parts = path.with_suffix("").parts

@@ -140,7 +140,8 @@ def occlusion_figure(seeds: Sequence[Sequence[dict]], title: str = "", label: st
             ax.set_ylim(-0.05, 1.05)
         elif name == "ped_observed":
             ax.step(t, _nan_stat(np.nanmean, v), where="post", color=PALETTE[0],
-                    label=f"{label}: share of its {n} seeds that see the site" if n > 1 else f"{label}: site seen (1) or not (0)")
+                    label=f"{label}: share of its {n} seeds that see the site" if n > 1
+                    else f"{label}: site seen (1) or not (0)")
             ax.set_ylim(-0.1, 1.1)
         else:
             _band(ax, t, v, label, color=PALETTE[0], ls="-")
@@ -219,7 +220,8 @@ def affordance_figure(amap: AffordanceMap, scenario: Scenario, width: float = 8.
     ax.set_aspect(MAP_Y_STRETCH)
     ax.set_xlabel("x [m]")
     ax.set_ylabel(f"y [m] (+ left; drawn ×{MAP_Y_STRETCH:g})")
-    ax.set_title(f"Epistemic affordance of {scenario.name}: value of one observation from each ego position", fontsize=10)
+    ax.set_title(f"Epistemic affordance of {scenario.name}: value of one observation from each ego position",
+                 fontsize=10)
     fig.colorbar(mesh, cax=cax, label=f"epistemic value [nats]\n({amap.estimator})")
     _unique_legend(fig, [ax], fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 0.02), ncol=3)
     return fig

@@ -133,6 +133,7 @@ def scenario2_figures(runs: dict, scenario_dir: Path, quick: bool) -> dict[str, 
     from aif_traffic import plots
     from aif_traffic.tradeoff import tradeoffs
 
+    reversals = ("steering_reversals", "steering reversals [steps per run]")
     first = {sim: io.read_csv(runs[sim][0][1])[1] for sim in SCENARIO_2}
     seed0 = {sim: runs[sim][0][0] for sim in SCENARIO_2}
     metrics = {sim: [r[2] for r in runs[sim]] for sim in SCENARIO_2}
@@ -142,17 +143,18 @@ def scenario2_figures(runs: dict, scenario_dir: Path, quick: bool) -> dict[str, 
              (f"VTS (gaze -7), seed {seed0['vts']}", first["vts"])], "Sim 2a: baseline vs visual time sharing"),
         "fig9_sim2a_metrics": plots.metric_groups_figure(
             {"baseline": metrics["baseline"], "VTS": metrics["vts"]},
-            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), ("steering_reversals", "steering reversals [steps per run]")],
+            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), reversals],
             "Sim 2a: vehicle control, baseline vs VTS"),
-        "fig10_glance_tradeoff": plots.tradeoff_figure(tradeoffs(scenario_dir / SCENARIO_2["vts"]),
-                                                       "Sim 2a: one-step value of eyes on vs off the road (VTS driver)"),
+        "fig10_glance_tradeoff": plots.tradeoff_figure(
+            tradeoffs(scenario_dir / SCENARIO_2["vts"]), "Sim 2a: one-step value of eyes on vs off the road (VTS driver)"),
         "fig11_sim2b_lane_width": plots.metric_groups_figure(
             {"wide 3 m": metrics["vts"], "narrow 2.5 m": metrics["narrow"]},
-            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), ("steering_reversals", "steering reversals [steps per run]"),
+            [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), reversals,
              ("mean_offroad_glance", "mean off-road glance [s]"), ("offroad_glances", "off-road glances [1/min]")],
             "Sim 2b: lane width"),
         "fig12_value_decomposition": plots.value_decomposition_figure(
-            [(f"wide (3 m), seed {seed0['vts']}", first["vts"]), (f"narrow (2.5 m), seed {seed0['narrow']}", first["narrow"])],
+            [(f"wide (3 m), seed {seed0['vts']}", first["vts"]),
+             (f"narrow (2.5 m), seed {seed0['narrow']}", first["narrow"])],
             title="Sim 2b: gaze and the selected policy's pragmatic and epistemic value, last 15 s"),
     }
     gaze, sds = HEATMAP_GAZE[quick], HEATMAP_SPEED_STD[quick]
@@ -169,7 +171,8 @@ def save_figures(figures: dict[str, object], fig_dir: Path, fmt: str = "png", dp
     :data:`aif_traffic.plots.DEFAULT_DPI`); closes them."""
     from aif_traffic import plots
 
-    return [plots.save_figure(fig, fig_dir / f"{stem}.{fmt}", dpi or plots.DEFAULT_DPI) for stem, fig in figures.items()]
+    dpi = dpi or plots.DEFAULT_DPI
+    return [plots.save_figure(fig, fig_dir / f"{stem}.{fmt}", dpi) for stem, fig in figures.items()]
 
 
 def demand_stretches(runs: dict, scenario_dir: Path) -> list[list]:

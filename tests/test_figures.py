@@ -125,7 +125,8 @@ def _rows(seed: int, steps: int, dt: float = 0.2) -> list[dict]:
     for k in range(steps):
         t = round(dt * k, 10)
         row = {c: 0.0 for c in BASE_COLUMNS}
-        row.update(step=k, t=t, x=2.0 * k, y=0.1 * np.sin(t + seed), speed=10.0 - 2.0 * np.exp(-(t - 3.0) ** 2) + 0.1 * seed,
+        row.update(step=k, t=t, x=2.0 * k, y=0.1 * np.sin(t + seed),
+                   speed=10.0 - 2.0 * np.exp(-(t - 3.0) ** 2) + 0.1 * seed,
                    heading=0.01 * np.cos(t), steering=0.002 * np.sin(3 * t), ax=0.1 * rng.standard_normal(),
                    gaze=float(k % 6 == seed % 6), ped_observed=float(t >= 2.4 + 0.2 * seed),
                    p_pedestrian=0.2 if t < 2.4 + 0.2 * seed else 0.0, y_std=0.01 * (k % 6),
@@ -173,7 +174,8 @@ def figures(made_up_runs, scenarios_dir) -> dict:
 
 def test_every_reproduce_figure_has_title_units_and_a_legend_entry_per_series(figures):
     assert sorted(figures, key=lambda s: int(s[3:].split("_")[0])) == [
-        "fig3_sim1a", "fig4_sim1b", "fig5_sim1c", "fig6_sim1d", "fig7_epistemic_map", "fig8_sim2a", "fig9_sim2a_metrics",
+        "fig3_sim1a", "fig4_sim1b", "fig5_sim1c", "fig6_sim1d", "fig7_epistemic_map", "fig8_sim2a",
+        "fig9_sim2a_metrics",
         "fig10_glance_tradeoff", "fig11_sim2b_lane_width", "fig12_value_decomposition", "fig13_heatmap",
         "fig14_glance_histograms"]
     problems = {stem: figure_problems(fig) for stem, fig in figures.items()}

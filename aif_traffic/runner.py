@@ -191,6 +191,8 @@ def run_scenario(scenario: Scenario, seed: int | None = None, backend: str | Non
 
     seed = scenario.seed if seed is None else seed
     world = make_world(scenario, backend)
+    if scenario.world.pedestrian_sites_from_crossings:  # the sites the world took from the net's crossings
+        scenario = world.scenario
     try:
         if scenario.world.occluders_from_simulation:  # the driver's copy of the scene, read at the start
             world.reset(seed)

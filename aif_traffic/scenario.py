@@ -160,7 +160,10 @@ class World:
                                      "over which a look's noise falls, σ(τ) = σ_∞ (1 + (τ_a/τ)²)")
     occluders: list[Occluder] = spec(factory=list, doc='boxes, or "from_simulation" (SUMO: stopped and parked '
                                       'vehicles at the start)')
-    pedestrian_sites: list[PedestrianSite] = spec(factory=list)
+    pedestrian_sites: list[PedestrianSite] = spec(factory=list, doc='sites, or "from_crossings" (SUMO, occlusion '
+                                                  "model: one site per crossing of the net over the ego's route, "
+                                                  "ahead of its start, at the crossing's end on the right of the "
+                                                  "route, no pedestrian present)")
     pedestrian: PedestrianMotion = spec(factory=PedestrianMotion)
     env: str = spec("", doc="traffic model: the id of one of highway-env's own environments (highway-v0, "
                     "merge-v0, two-way-v0, roundabout-v0, intersection-v0) whose traffic the ego drives in, or "
@@ -171,6 +174,7 @@ class World:
                                        "(env = aif_traffic/OccludedPedestrian-v0): vehicles placed at the start beside "
                                        "the ego (a lead car), heading along the road")
     occluders_from_simulation: bool = field(default=False, metadata={"internal": True})  # set by the string
+    pedestrian_sites_from_crossings: bool = field(default=False, metadata={"internal": True})  # set by the string
 
     def section_rows(self) -> tuple[tuple[float, float, float, float], ...]:
         """The lane sections as ``(from_x, to_x, width, taper)`` rows [m] (:func:`geometry.lane_half_width`)."""
@@ -322,6 +326,7 @@ class Scenario:
         d = dataclasses.asdict(self)
         d.pop("source")
         d["world"].pop("occluders_from_simulation")
+        d["world"].pop("pedestrian_sites_from_crossings")
         d["preferences"].pop("speed_from_road")
         return d
 
@@ -534,7 +539,7 @@ def _check_geometry(s: Scenario) -> None:
     if abs(s.ego.y) >= half:
         raise ScenarioError(src, "ego.y", f"a start inside the lane, |y| < {half} m", s.ego.y)
     kind = KINDS[s.model]
-    if kind.needs_sites and not w.pedestrian_sites:
+    if kind.needs_sites and not w.pedestrian_sites and not w.pedestrian_sites_from_crossings:
         raise ScenarioError(src, "world.pedestrian_sites", f"at least one site for the {s.model} model")
     supported = kind.estimators
     if s.planner.epistemic not in supported:
@@ -695,12 +700,20 @@ def scenario_from_dict(raw: dict, source: str = "<memory>", overrides: typing.It
     from_simulation = isinstance(world, dict) and world.get("occluders") == "from_simulation"
     if from_simulation:
         world["occluders"] = []
+    from_crossings = isinstance(world, dict) and world.get("pedestrian_sites") == "from_crossings"
+    if from_crossings:
+        world["pedestrian_sites"] = []
     s = _build(Scenario, raw, source)
     if from_simulation:
         if s.world.backend != "sumo":
             raise ScenarioError(source, "world.occluders", 'boxes ("from_simulation" needs world.backend = "sumo")',
                                 "from_simulation")
         s = dataclasses.replace(s, world=dataclasses.replace(s.world, occluders_from_simulation=True))
+    if from_crossings:
+        if s.world.backend != "sumo" or s.model != "occlusion":
+            raise ScenarioError(source, "world.pedestrian_sites", 'sites ("from_crossings" needs world.backend = '
+                                '"sumo" and model = "occlusion")', "from_crossings")
+        s = dataclasses.replace(s, world=dataclasses.replace(s.world, pedestrian_sites_from_crossings=True))
     if s.model == "traffic" and not speed_set:  # the road's speed limit
         s = dataclasses.replace(s, preferences=dataclasses.replace(s.preferences, speed_from_road=True))
     s = dataclasses.replace(s, source=source)

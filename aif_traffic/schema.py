@@ -52,6 +52,9 @@ def _object_schema(cls) -> dict[str, Any]:
         if cls.__name__ == "World" and f.name == "occluders":  # a list of boxes, or the one string
             props[f.name] = {"oneOf": [props[f.name], {"const": "from_simulation"}],
                              "description": props[f.name].pop("description", "")}
+        if cls.__name__ == "World" and f.name == "pedestrian_sites":  # a list of sites, or the one string
+            props[f.name] = {"oneOf": [props[f.name], {"const": "from_crossings"}],
+                             "description": props[f.name].pop("description", "")}
         if f.default is not None and f.default is not dataclasses.MISSING:  # (None: unset, no value to show)
             default = f.default
             props[f.name]["default"] = list(default) if isinstance(default, tuple) else default

@@ -31,6 +31,7 @@ a type of that id: then theirs is used as it is.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 from abc import ABC, abstractmethod
@@ -49,6 +50,7 @@ EGO_ROUTE = "aif_ego_route"  # the ego's route as added to SUMO (its edges from 
 NAN = float("nan")
 CONTACT_FRAMES = 3  # geometric contact checks per 0.2 s step (15 Hz, as highway-env's frames)
 CONTACT_RADIUS = 25.0  # [m], road users whose reference point is farther from the ego's centre are not checked
+STRAIGHT_WAIT = 1e6  # [s] the waiting stage of a person who walks straight across under moveToXY
 # the types the worlds add when the files define none of that id: (SUMO type copied, setter -> value [m])
 PROJECT_TYPES = {
     "ego": ("DEFAULT_VEHTYPE", {"Length": EGO_LENGTH, "Width": EGO_WIDTH, "MinGap": 0.0}),
@@ -326,9 +328,12 @@ class SumoOcclusionWorld(SumoWorld):
 
     def __init__(self, scenario: Scenario):
         super().__init__(scenario)
-        self.sites = np.array([[p.x, p.y] for p in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
-        self.present = [p.present for p in scenario.world.pedestrian_sites]
-        self.walks = list(self.setup.walks)  # per site: the (from, to) edges its person walks
+        if scenario.world.pedestrian_sites_from_crossings:  # the driver's sites: the net's crossings on the route
+            self.scenario = dataclasses.replace(scenario, world=dataclasses.replace(
+                scenario.world, pedestrian_sites=list(self.setup.sites)))
+        self.sites = np.array([[p.x, p.y] for p in self.setup.sites], dtype=float).reshape(-1, 2)
+        self.present = [p.present for p in self.setup.sites]
+        self.walks = list(self.setup.walks)  # per site: how its person enters and crosses (sumo_sites.SiteWalk)
 
     def _init_state(self, seed: int) -> None:
         ego, route = self.scenario.ego, self.route
@@ -336,6 +341,7 @@ class SumoOcclusionWorld(SumoWorld):
         self.peds: dict[int, str] = {}
         self._ped_last: dict[int, np.ndarray] = {}
         self._ped_body: dict[int, np.ndarray] = {}
+        self._walked: dict[int, float] = {}  # per straight walker still walking: the distance it has walked [m]
         self._conflict = False
 
     def _advance(self, action: Action) -> None:
@@ -352,23 +358,47 @@ class SumoOcclusionWorld(SumoWorld):
         return s["x"], s["y"], 0.0, math.hypot(s["vx"], s["vy"])  # a point mass does not yaw
 
     def _before_step(self) -> None:
+        self._walk_straight()
         self._trigger_pedestrians()
 
     def _trigger_pedestrians(self) -> None:
-        """A present pedestrian steps out on the crossing when the ego comes within trigger distance."""
+        """A present pedestrian steps out when the ego comes within trigger distance: a SUMO person
+        at the sidewalk point nearest its site, who walks over the crossing there (routed by
+        SUMO) or, where there is none, straight across the road (:meth:`_walk_straight`)."""
         tr = self.traci
         trigger = self.scenario.world.pedestrian.trigger_distance
         for k, present in enumerate(self.present):
             if present and k not in self.peds and self.sites[k, 0] - self.state["x"] <= trigger:
-                pid = f"ped{k}"
-                side_from, side_to = self.walks[k]
-                eastward = k < len(self.walks) and self.sites[k, 1] < 0  # starts on the ego's side
-                pos = tr.lane.getLength(f"{side_from}_0") - 0.5 if eastward else 0.5
-                tr.person.add(pid, side_from, pos, depart=-3, typeID="walker")  # -3: now
-                # across the crossing to the far sidewalk, where it stays (see pedestrian_positions)
-                arrive = 3.0 if eastward else tr.lane.getLength(f"{side_to}_0") - 3.0
-                tr.person.appendWalkingStage(pid, [side_from, side_to], arrivalPos=arrive)
+                pid, walk = f"ped{k}", self.walks[k]
+                tr.person.add(pid, walk.edge, walk.pos, depart=-3, typeID="walker")  # -3: now
+                if walk.crossing:  # to the far sidewalk, where it stays (see pedestrian_positions)
+                    tr.person.appendWalkingStage(pid, [walk.edge, walk.to_edge], arrivalPos=walk.arrival)
+                else:  # it waits for SUMO; moveToXY walks it
+                    tr.person.appendWaitingStage(pid, STRAIGHT_WAIT)
+                    self._walked[k] = 0.0
+                    self._move_person(k)
                 self.peds[k] = pid
+
+    def _move_person(self, k: int) -> None:
+        """Put the straight walker of site k where its walk has taken it (SUMO frame, its heading)."""
+        walk, d = self.walks[k], self._walked[k]
+        h = walk.heading
+        x, y = walk.start[0] + d * math.cos(h), walk.start[1] + d * math.sin(h)
+        self.traci.person.moveToXY(self.peds.get(k, f"ped{k}"), walk.edge, x, y, 90.0 - math.degrees(h), keepRoute=2)
+
+    def _walk_straight(self) -> None:
+        """Each straight walker one step (``world.pedestrian.speed`` x DT) along its walk; one step
+        after it reached its end, on the far sidewalk, SUMO lets it go (it stays there, see
+        pedestrian_positions)."""
+        speed = self.scenario.world.pedestrian.speed
+        for k in list(self._walked):
+            if self._walked[k] >= self.walks[k].length:
+                self.pedestrian_positions()  # its last position and body, before it goes
+                self.traci.person.remove(self.peds[k])
+                del self._walked[k]
+                continue
+            self._walked[k] = min(self._walked[k] + speed * DT, self.walks[k].length)
+            self._move_person(k)
 
     def pedestrian_positions(self) -> dict[int, np.ndarray]:
         """Road-frame positions (SUMO's: the front) of the pedestrians that have stepped out, and

@@ -11,8 +11,9 @@ the key, and a route too short for the scenario's duration is a warning.
 
 The occlusion and time-sharing worlds drive the ego along SUMO's x axis (the road frame is SUMO's
 frame shifted by the ego lane's y), so until their route's lane frame comes (a later deliverable of
-issue 14) the ego lane must run along +x at one y on every edge of the route, and pedestrian sites
-need an edge along +x with its reverse edge to cross.  The traffic model's world
+issue 14) the ego lane must run along +x at one y on every edge of the route.  A pedestrian site's
+person enters at the sidewalk point nearest the site and crosses over a crossing there or straight
+across (:mod:`aif_traffic.adapters.sumo_sites`).  The traffic model's world
 (:mod:`aif_traffic.adapters.sumo_traffic`) drives any route in its lane frame and reuses the
 route checks here (:func:`route_ids`, :func:`route_edges`).
 """
@@ -26,8 +27,9 @@ from typing import Any
 
 import numpy as np
 
+from aif_traffic.adapters.sumo_sites import SiteWalk, crossing_sites, site_walk
 from aif_traffic.resources import DATA
-from aif_traffic.scenario import EGO_LENGTH, Scenario, ScenarioError, check_scenario
+from aif_traffic.scenario import EGO_LENGTH, PedestrianSite, Scenario, ScenarioError, check_scenario
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, routes_in, vtype_ids
 
 ROOT = Path(__file__).resolve().parent.parent.parent
@@ -60,15 +62,17 @@ class EgoRoute:
 class SumoSetup:
     """What a SUMO world needs from its files, read and checked once.
 
-    net: the sumolib network; walks: per pedestrian site, the (from, to) edges its person walks
-    (the occlusion world's); warnings: one line each, for the log or ``aif-traffic validate``."""
+    net: the sumolib network; walks: per pedestrian site, how its person enters and crosses (the
+    occlusion world's); warnings: one line each, for the log or ``aif-traffic validate``; sites:
+    the pedestrian sites in the road frame (the scenario's, or those taken from the net's crossings)."""
 
     files: SumoFiles
     net: Any
     route: EgoRoute
     types: frozenset[str]
-    walks: tuple[tuple[str, str], ...] = ()
+    walks: tuple[SiteWalk, ...] = ()
     warnings: tuple[str, ...] = ()
+    sites: tuple[PedestrianSite, ...] = ()
 
 
 def find_config(scenario: Scenario, default: str) -> Path:
@@ -206,24 +210,28 @@ def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...
             f"{scenario.duration:g} s at {speed:g} m/s take it {need:.0f} m: it would drive off the route's end",)
 
 
-def crossing_walks(scenario: Scenario, net) -> tuple[tuple[str, str], ...]:
-    """Per pedestrian site, the (from, to) edges its person walks: from the sidewalk of the edge
-    along +x that ends nearest to the site's x (site on the right, y < 0) across to its reverse
-    edge, or back."""
-    along = [e for e in net.getEdges() if e.getFromNode().getCoord()[0] < e.getToNode().getCoord()[0]
-             and abs(e.getFromNode().getCoord()[1] - e.getToNode().getCoord()[1]) < 1e-6]
-    walks = []
-    for k, site in enumerate(scenario.world.pedestrian_sites):
-        ends = sorted(along, key=lambda e: abs(e.getToNode().getCoord()[0] - site.x))[:1]  # min, ties first
-        back = [b for e in ends for b in e.getToNode().getOutgoing() if b.getToNode() == e.getFromNode()]
-        if not back:
-            raise ScenarioError(scenario.source, f"world.pedestrian_sites[{k}]", "a network with an edge along "
-                                "SUMO's +x axis and its reverse edge for the site's person to cross (pedestrian "
-                                f"sites elsewhere need the route's lane frame, a later deliverable of issue 14)",
-                                found="none" if not ends else f"no reverse edge of {ends[0].getID()}")
-        pair = (ends[0].getID(), back[0].getID())
-        walks.append(pair if site.y < 0 else pair[::-1])
-    return tuple(walks)
+def resolve_sites(scenario: Scenario, net, route: EgoRoute) -> list[PedestrianSite]:
+    """The scenario's pedestrian sites (road frame); with ``pedestrian_sites = "from_crossings"``
+    one per crossing of the net over the route (:func:`sumo_sites.crossing_sites`, in route order)
+    whose site lies ahead of the ego's start by more than the conflict reach, none present."""
+    if not scenario.world.pedestrian_sites_from_crossings:
+        return list(scenario.world.pedestrian_sites)
+    reach = scenario.preferences.conflict_reach
+    sites = [PedestrianSite(c.x, c.y - route.lane_offset, False) for c in crossing_sites(net, list(route.edges))
+             if c.x - route.start_x > reach]
+    if not sites:
+        raise ScenarioError(scenario.source, "world.pedestrian_sites", "a route over at least one of the net's "
+                            f"crossings ahead of the ego's start (from_crossings; more than {reach:g} m ahead)",
+                            found="none")
+    return sites
+
+
+def site_walks(scenario: Scenario, net, route: EgoRoute, sites: list[PedestrianSite]) -> tuple[SiteWalk, ...]:
+    """Per pedestrian site (road frame), how its person enters SUMO and crosses
+    (:func:`sumo_sites.site_walk`: from the sidewalk point nearest the site, over a crossing there
+    or straight across)."""
+    return tuple(site_walk(net, (site.x, site.y + route.lane_offset), (scenario.source, f"world.pedestrian_sites[{k}]"))
+                 for k, site in enumerate(sites))
 
 
 def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
@@ -233,11 +241,15 @@ def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
     files = read_files(config)
     net = read_net(files.net)
     route = ego_route(scenario, files, net)
-    if scenario.ego.depart_pos is not None:  # the start moved: the checks against the start again
-        check_scenario(dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x=route.start_x)))
-    walks = crossing_walks(scenario, net)  # none without pedestrian sites
-    return SumoSetup(files, net, route, frozenset(vtype_ids(files)), walks, route_length_warnings(scenario, route))
+    sites = resolve_sites(scenario, net, route)
+    if scenario.ego.depart_pos is not None or scenario.world.pedestrian_sites_from_crossings:
+        # the start moved or the sites are new: the checks against the start and the sites again
+        check_scenario(dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x=route.start_x),
+                                           world=dataclasses.replace(scenario.world, pedestrian_sites=sites)))
+    walks = site_walks(scenario, net, route, sites)  # none without pedestrian sites
+    return SumoSetup(files, net, route, frozenset(vtype_ids(files)), walks, route_length_warnings(scenario, route),
+                     tuple(sites))
 
 
-__all__ = ["EgoRoute", "SumoSetup", "crossing_walks", "ego_route", "find_config", "prepare", "read_net", "route_edges",
-           "route_ids"]
+__all__ = ["EgoRoute", "SumoSetup", "ego_route", "find_config", "prepare", "read_net", "resolve_sites",
+           "route_edges", "route_ids", "site_walks"]

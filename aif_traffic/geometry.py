@@ -103,6 +103,36 @@ def line_of_sight(eye: np.ndarray, target: np.ndarray, boxes: np.ndarray) -> np.
     return ~np.any(segments_cross_boxes(eye, target, boxes), axis=-1)
 
 
+def segments_cross_walls(start: np.ndarray, end: np.ndarray, walls: np.ndarray) -> np.ndarray:
+    """Whether the segment start→end crosses any wall (a polygon's edge, e.g. a building's).
+
+    start, end: broadcastable (..., 2) [m]; walls: (W, 4) rows [x0, y0, x1, y1] [m].  Returns
+    (...) bool.  A crossing strictly inside the segment and within the wall (its ends included)
+    counts; a segment parallel to a wall or touching it only at its own ends does not.
+    """
+    start, end = np.broadcast_arrays(np.asarray(start, dtype=float), np.asarray(end, dtype=float))
+    if walls.shape[0] == 0:
+        return np.zeros(start.shape[:-1], dtype=bool)
+    d = (end - start)[..., None, :]  # (..., 1, 2)
+    w0, e = walls[:, :2], walls[:, 2:] - walls[:, :2]  # (W, 2)
+    rel = w0 - start[..., None, :]  # (..., W, 2)
+    denom = d[..., 0] * e[:, 1] - d[..., 1] * e[:, 0]  # (..., W)
+    ok = np.abs(denom) > _PARALLEL_EPS
+    safe = np.where(ok, denom, 1.0)
+    t = (rel[..., 0] * e[:, 1] - rel[..., 1] * e[:, 0]) / safe  # along the segment
+    u = (rel[..., 0] * d[..., 1] - rel[..., 1] * d[..., 0]) / safe  # along the wall
+    return np.any(ok & (t > 0.0) & (t < 1.0) & (u >= 0.0) & (u <= 1.0), axis=-1)
+
+
+def polygon_walls(shape: Iterable[tuple[float, float]]) -> np.ndarray:
+    """The edges of a closed polygon given by its corners [(x, y), ...] [m] as (W, 4) walls
+    [x0, y0, x1, y1] (the last corner joined to the first unless they are the same point)."""
+    pts = np.asarray(list(shape), dtype=float).reshape(-1, 2)
+    if pts.shape[0] >= 2 and not np.allclose(pts[0], pts[-1]):
+        pts = np.vstack([pts, pts[:1]])
+    return np.hstack([pts[:-1], pts[1:]]) if pts.shape[0] >= 2 else np.zeros((0, 4))
+
+
 def box_corners(boxes: np.ndarray) -> np.ndarray:
     """Corners of each box, counter-clockwise: (B, 5) -> (B, 4, 2) [m]."""
     hl, hw = boxes[:, 2] / 2.0, boxes[:, 3] / 2.0

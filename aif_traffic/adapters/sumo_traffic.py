@@ -17,8 +17,9 @@ from the net.
 The world's sensor: SUMO's vehicles (cars, trucks, buses, bicycles; parked and stopped ones
 included) and persons within ``SENSOR_RANGE`` of the ego's centre whose body has a corner or its
 centre in line of sight from the ego's centre, every *other* body occluding
-(:func:`geometry.line_of_sight`), each with the curvature of the lane it drives at its lane
-position.  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
+(:func:`geometry.line_of_sight`) and every building polygon of the configuration's additional
+files too (:mod:`aif_traffic.adapters.sumo_buildings`), each with the curvature of the lane it
+drives at its lane position.  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
 its state for the route's connection), and so is the route's end, a stop line that is always red:
 the ego stops at its destination rather than drive off the net.
 
@@ -33,13 +34,14 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
+from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
                                              passenger_connections, passenger_lanes)
@@ -66,7 +68,8 @@ class TrafficSetup:
 
     route: the ego's route as a lane frame; start_s, start_r: the ego's centre at the start in that
     frame [m]; start_speed [m/s]; key: the scenario key the route came from; types: the vehicle
-    types the files define; warnings: one line each."""
+    types the files define; warnings: one line each; walls: (W, 4) the edges of the additional
+    files' building polygons [x0, y0, x1, y1] [m] (:mod:`aif_traffic.adapters.sumo_buildings`)."""
 
     files: SumoFiles
     net: Any
@@ -77,6 +80,7 @@ class TrafficSetup:
     start_speed: float
     types: frozenset[str]
     warnings: tuple[str, ...] = ()
+    walls: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
 
 
 def _check_passenger_route(edges: list, where) -> None:
@@ -124,7 +128,7 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
     return TrafficSetup(files, net, route, key, start_s, start_r, speed, frozenset(vtype_ids(files)),
-                        (warning,) if warning else ())
+                        (warning,) if warning else (), building_walls(files))
 
 
 @dataclass(frozen=True)
@@ -311,7 +315,7 @@ class SumoTrafficWorld(SumoWorld):
 
     def visible_users(self) -> list[_User]:
         """The road users whose body has a corner (just inside) or its centre in line of sight from
-        the ego's centre, every other road user's body occluding."""
+        the ego's centre, every other road user's body and every building's wall occluding."""
         users = self._users
         if not users:
             return []
@@ -321,7 +325,8 @@ class SumoTrafficWorld(SumoWorld):
         x, y, _, _ = self._pose()
         crosses = geometry.segments_cross_boxes(np.array([x, y]), points, boxes)  # (U, 5, U)
         own = np.eye(len(users), dtype=bool)[:, None, :]
-        seen = np.any(~np.any(crosses & ~own, axis=-1), axis=-1)
+        walled = geometry.segments_cross_walls(np.array([x, y]), points, self.setup.walls)  # (U, 5)
+        seen = np.any(~np.any(crosses & ~own, axis=-1) & ~walled, axis=-1)
         return [u for u, v in zip(users, seen) if v]
 
     def _acceleration(self, u: _User) -> float:

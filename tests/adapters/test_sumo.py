@@ -135,3 +135,34 @@ def test_urban_bus_stop_among_background_traffic(runs):
 @pytest.mark.slow
 def test_urban_bus_stop_over_ten_seeds(runs):
     urban_checks(runs, range(10))
+
+
+def test_urban_background_traffic_is_free_to_cross_the_egos_path(scenarios_dir):
+    """urban_bus_stop's side-street cars cross the main street at j2 (x = 450 m) or turn left
+    across it into the ego's carriageway, yielding to the ego as SUMO's junction model has them:
+    driving its lane at 10 m/s from x = 220 m, the ego passes cars standing at j2 to cross its
+    path within 30 m of it in every one of seeds 0-2, some cross j2 while it drives, and it
+    touches nothing."""
+    scenario = load_scenario(scenarios_dir / "urban_bus_stop.toml", ["duration=30.0"])
+    crossing = ("from_south2_north", "from_north2_south", "from_north2_east")
+    for seed in range(3):
+        world = make_world(scenario)
+        try:
+            world.reset(seed)
+            waiting, crossed = set(), set()
+            for _ in range(scenario.steps):
+                world.step(Action(acceleration=0.0))
+                tr, (x, y, _, _) = world.traci, world._pose()
+                ego = np.array(world._to_sumo(x, y))
+                for v in tr.vehicle.getIDList():
+                    if not v.startswith(crossing):
+                        continue
+                    road = tr.vehicle.getRoadID(v)
+                    near = np.linalg.norm(np.array(tr.vehicle.getPosition(v)) - ego) < 30.0
+                    if near and road in ("n2_j2", "s2_j2") and tr.vehicle.getSpeed(v) < 0.1:
+                        waiting.add(v)
+                    crossed |= {v} if road.startswith(":j2") else set()
+            assert not world.ground_truth().collision and world.state["x"] > 500.0
+            assert waiting and crossed, seed
+        finally:
+            world.close()

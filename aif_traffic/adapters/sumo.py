@@ -371,20 +371,20 @@ class SumoOcclusionWorld(SumoWorld):
             if present and k not in self.peds and self.sites[k, 0] - self.state["x"] <= trigger:
                 pid, walk = f"ped{k}", self.walks[k]
                 tr.person.add(pid, walk.edge, walk.pos, depart=-3, typeID="walker")  # -3: now
+                self.peds[k] = pid
                 if walk.crossing:  # to the far sidewalk, where it stays (see pedestrian_positions)
                     tr.person.appendWalkingStage(pid, [walk.edge, walk.to_edge], arrivalPos=walk.arrival)
                 else:  # it waits for SUMO; moveToXY walks it
                     tr.person.appendWaitingStage(pid, STRAIGHT_WAIT)
                     self._walked[k] = 0.0
                     self._move_person(k)
-                self.peds[k] = pid
 
     def _move_person(self, k: int) -> None:
         """Put the straight walker of site k where its walk has taken it (SUMO frame, its heading)."""
         walk, d = self.walks[k], self._walked[k]
         h = walk.heading
         x, y = walk.start[0] + d * math.cos(h), walk.start[1] + d * math.sin(h)
-        self.traci.person.moveToXY(self.peds.get(k, f"ped{k}"), walk.edge, x, y, 90.0 - math.degrees(h), keepRoute=2)
+        self.traci.person.moveToXY(self.peds[k], walk.edge, x, y, 90.0 - math.degrees(h), keepRoute=2)
 
     def _walk_straight(self) -> None:
         """Each straight walker one step (``world.pedestrian.speed`` x DT) along its walk; one step

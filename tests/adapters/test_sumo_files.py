@@ -155,8 +155,8 @@ BAD = [
      ["timesharing_baseline.toml", "ego.edges", "+x axis", "issue 14"]),
     ("turn_on_a_grid", TIMESHARING, lambda w: _sets(w["grid"], 'world.backend="sumo"', 'ego.edges=["A0B0", "B0B1"]'),
      ["ego.edges", "lane B0B1_0", "issue 14"]),
-    ("crossing_without_a_reverse_edge", PEDESTRIAN, lambda w: _sets(w["one_way"], 'ego.edges=["e"]'),
-     ["world.pedestrian_sites[0]", "reverse edge", "issue 14"]),
+    ("site_without_a_far_sidewalk", PEDESTRIAN, lambda w: _sets(w["one_way"], 'ego.edges=["e"]'),
+     ["world.pedestrian_sites[0]", "a sidewalk across the road within 40 m", "or a crossing within 4 m"]),
 ]
 
 

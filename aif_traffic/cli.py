@@ -58,6 +58,18 @@ def _positive_float(what: str):
     return parse
 
 
+def _time_s(what: str):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a time in seconds for {what}, got {text!r}") from None
+        if not (math.isfinite(value) and value >= 0.0):
+            raise argparse.ArgumentTypeError(f"expected a time in seconds >= 0 for {what}, got {text!r}")
+        return value
+    return parse
+
+
 SEED = _int_in(0, MAX_SEED, "a seed")
 WORKERS = _int_in(1, 1024, "a number of processes")
 
@@ -115,7 +127,7 @@ def cmd_animate(args) -> int:
 
     out = args.out or str(Path(args.run).with_suffix(".gif"))
     _writable_file(out, "--out")
-    print(animate_run(args.run, out, fps=args.fps))
+    print(animate_run(args.run, out, fps=args.fps, start=args.start, end=args.end))
     return 0
 
 
@@ -309,6 +321,10 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("run", metavar="RUN.csv")
     q.add_argument("--out", default=None, help="run.gif (default) or run.mp4 (needs ffmpeg)")
     q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5)
+    q.add_argument("--start", type=_time_s("--start"), default=None, metavar="S",
+                   help="draw the run from this time [s] (default: its start)")
+    q.add_argument("--end", type=_time_s("--end"), default=None, metavar="S",
+                   help="draw the run up to this time [s] (default: its end)")
     q.set_defaults(func=cmd_animate)
 
     q = sub.add_parser("plot", help="plot trajectory CSVs")

@@ -26,14 +26,35 @@ SEEN_COLOUR, OBJECT_COLOUR, EGO_COLOUR = "tab:blue", "0.3", "tab:green"
 FONT = 11.0  # [pt]
 
 
+STOPPED = 0.1  # [m/s] a vehicle this slow is an occluder of the SUMO occlusion world's sensor
+
+
+@dataclass(frozen=True)
+class StepUsers:
+    """The road users in sensor range at one step: ``boxes`` (U, 5) [x, y, length, width,
+    heading] in [m] and [rad], ``seen`` (U,) bool, ``kinds`` (U,) str (car, bus, pedestrian,
+    object, ...), ``speeds`` (U,) [m/s]."""
+
+    boxes: np.ndarray
+    seen: np.ndarray
+    kinds: np.ndarray
+    speeds: np.ndarray
+
+    @property
+    def is_object(self) -> np.ndarray:
+        return self.kinds == "object"
+
+
+NO_USERS = StepUsers(np.zeros((0, 5)), np.zeros(0, dtype=bool), np.zeros(0, dtype=str), np.zeros(0))
+
+
 @dataclass(frozen=True)
 class Layers:
-    """What a traffic run recorded for drawing: ``lanes`` [(centre (N, 2) [m], width [m])] and the
-    road users by step: ``users[step]`` = (boxes (U, 5) [x, y, length, width, heading] in [m] and
-    [rad], seen (U,) bool, is_object (U,) bool)."""
+    """What a run recorded for drawing: ``lanes`` [(centre (N, 2) [m], width [m])] and the road
+    users by step (``users[step]``, :class:`StepUsers`)."""
 
     lanes: list[tuple[np.ndarray, float]]
-    users: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]
+    users: dict[int, StepUsers]
 
 
 def load_layers(csv_path: str | Path, sidecar: dict) -> Layers:
@@ -67,15 +88,16 @@ def _lanes(road, side: str) -> list[tuple[np.ndarray, float]]:
     return lanes
 
 
-def _users_by_step(rows: list[dict]) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """Road-users CSV rows grouped by step: (boxes (U, 5), seen (U,), is_object (U,))."""
+def _users_by_step(rows: list[dict]) -> dict[int, StepUsers]:
+    """Road-users CSV rows grouped by step."""
     grouped: dict[int, list[dict]] = {}
     for r in rows:
         grouped.setdefault(int(r["step"]), []).append(r)
     out = {}
     for step, rs in grouped.items():
         boxes = np.array([[r["x"], r["y"], r["length"], r["width"], r["heading"]] for r in rs], dtype=float)
-        out[step] = (boxes, np.array([r["seen"] > 0.5 for r in rs]), np.array([r["kind"] == "object" for r in rs]))
+        speeds = np.hypot([r["vx"] for r in rs], [r["vy"] for r in rs])
+        out[step] = StepUsers(boxes, np.array([r["seen"] > 0.5 for r in rs]), np.array([r["kind"] for r in rs]), speeds)
     return out
 
 
@@ -114,6 +136,25 @@ def legend_handles(objects: bool = False) -> list:
     if objects:
         handles.insert(3, Patch(facecolor=OBJECT_COLOUR, edgecolor="black", label="static object (seen)"))
     return handles
+
+
+def draw_lanes(ax, lanes: list[tuple[np.ndarray, float]]) -> None:
+    """Each lane (centre (N, 2), width [m]) as a grey band with its edges and a dashed centre line."""
+    for centre, width in lanes:
+        outline = lane_outline(centre, width)
+        ax.add_patch(Polygon(outline, closed=True, facecolor=ROAD_GREY, edgecolor="none", zorder=0))
+        half = centre.shape[0]
+        for edge in (outline[:half], outline[half:]):
+            ax.plot(edge[:, 0], edge[:, 1], color=EDGE_GREY, lw=0.8, zorder=1)
+        ax.plot(centre[:, 0], centre[:, 1], color="white", lw=0.8, ls=(0, (4, 6)), zorder=1)
+
+
+def user_patch(corners: np.ndarray, seen: bool, colour) -> Polygon:
+    """A road user's body (corners (4, 2) [m]): filled when the driver sees it, a dashed outline
+    when it is in sensor range but hidden from the driver."""
+    if seen:
+        return Polygon(corners, closed=True, facecolor=colour, edgecolor="black", lw=0.8, zorder=5)
+    return Polygon(corners, closed=True, facecolor="none", edgecolor=colour, lw=1.5, ls="--", alpha=0.8, zorder=5)
 
 
 FOLLOW_HEIGHT = 0.6  # height over width of the view on a route that turns
@@ -166,9 +207,9 @@ class TrafficScene:
         ax.set_aspect("equal")
         ax.set_xlabel("x [m] along the road", fontsize=FONT)
         ax.set_ylabel("y [m] (+ left)", fontsize=FONT)
-        ax.tick_params(labelsize=FONT - 1)
+        ax.tick_params(labelsize=FONT)
         legend_ax.axis("off")
-        objects = any(o.any() for _, _, o in self.layers.users.values())
+        objects = any(u.is_object.any() for u in self.layers.users.values())
         legend_ax.legend(handles=legend_handles(objects), loc="center", ncol=5, fontsize=FONT, frameon=False)
         self.trail, = ax.plot([], [], color=EGO_COLOUR, lw=2, zorder=4)
         self.ego = Polygon(np.zeros((4, 2)), closed=True, facecolor=EGO_COLOUR, edgecolor="black", zorder=6)
@@ -176,20 +217,7 @@ class TrafficScene:
         self.title = ax.set_title("", fontsize=FONT + 1, loc="left")
 
     def _draw_road(self) -> None:
-        for centre, width in self.lanes:
-            outline = lane_outline(centre, width)
-            self.ax.add_patch(Polygon(outline, closed=True, facecolor=ROAD_GREY, edgecolor="none", zorder=0))
-            half = centre.shape[0]
-            for edge in (outline[:half], outline[half:]):
-                self.ax.plot(edge[:, 0], edge[:, 1], color=EDGE_GREY, lw=0.8, zorder=1)
-            self.ax.plot(centre[:, 0], centre[:, 1], color="white", lw=0.8, ls=(0, (4, 6)), zorder=1)
-
-    @staticmethod
-    def _user_patch(corners: np.ndarray, seen: bool, is_object: bool) -> Polygon:
-        colour = OBJECT_COLOUR if is_object else SEEN_COLOUR
-        if seen:
-            return Polygon(corners, closed=True, facecolor=colour, edgecolor="black", lw=0.8, zorder=5)
-        return Polygon(corners, closed=True, facecolor="none", edgecolor=colour, lw=1.5, ls="--", alpha=0.8, zorder=5)
+        draw_lanes(self.ax, self.lanes)
 
     def draw(self, i: int) -> list:
         """Frame ``i``: the view around the ego at row ``i``, its trail and the road users then."""
@@ -201,9 +229,11 @@ class TrafficScene:
         self.trail.set_data(d["x"][: i + 1], d["y"][: i + 1])
         for p in self._patches:
             p.remove()
-        boxes, seen, is_object = self.layers.users.get(int(d["step"][i]), (np.zeros((0, 5)), [], []))
-        corners = geometry.box_corners(boxes) if len(boxes) else np.zeros((0, 4, 2))
-        self._patches = [self.ax.add_patch(self._user_patch(c, s, o)) for c, s, o in zip(corners, seen, is_object)]
+        users = self.layers.users.get(int(d["step"][i]), NO_USERS)
+        seen = users.seen
+        corners = geometry.box_corners(users.boxes) if len(users.boxes) else np.zeros((0, 4, 2))
+        self._patches = [self.ax.add_patch(user_patch(c, s, OBJECT_COLOUR if o else SEEN_COLOUR))
+                         for c, s, o in zip(corners, seen, users.is_object)]
         gap = d.get("lead_gap", np.full(len(d["t"]), np.nan))[i]
         gap_text = "none ahead" if not np.isfinite(gap) else f"{gap:.1f} m"
         self.title.set_text(f"t = {d['t'][i]:.1f} s    speed {d['speed'][i]:.1f} m/s    lead gap {gap_text}    "

@@ -39,9 +39,10 @@ import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo_net import SumoSetup, prepare
+from aif_traffic.adapters.sumo_users import SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
-from aif_traffic.records import Action, GroundTruth, Observation
+from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 
 EGO = "ego"
@@ -319,8 +320,12 @@ class SumoWorld(ABC):
             SumoWorld._running = None
 
 
-class SumoOcclusionWorld(SumoWorld):
-    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians."""
+class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
+    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians.
+
+    For the record (``<run>.road_users.csv`` and the sidecar's ``road``, drawn by ``aif-traffic
+    animate``), the sensor also reads SUMO's road users in range and which of them are in line of
+    sight (``Observation.road_users``; the occlusion driver does not use them)."""
 
     default_config = "sumo_nets/occlusion/occlusion.sumocfg"
 
@@ -337,6 +342,7 @@ class SumoOcclusionWorld(SumoWorld):
         self._ped_last: dict[int, np.ndarray] = {}
         self._ped_body: dict[int, np.ndarray] = {}
         self._conflict = False
+        self._ids, self._kinds, self._users = {}, {}, []  # SUMO's road users (SumoRoadUsers)
 
     def _advance(self, action: Action) -> None:
         s = self.state
@@ -418,6 +424,7 @@ class SumoOcclusionWorld(SumoWorld):
             present.append(ped_visible)
             position.append(p if ped_visible else [NAN, NAN])
         speed = math.hypot(s["vx"], s["vy"])
+        self._read_users()
         return Observation(
             t=self.t, x=s["x"], y=s["y"] + 0.0, heading=math.atan2(s["vy"], s["vx"]) + 0.0 if speed > 1e-9 else 0.0,
             speed=speed, vx=s["vx"], vy=s["vy"] + 0.0, ax=s["ax"], ay=s["ay"] + 0.0,
@@ -425,7 +432,21 @@ class SumoOcclusionWorld(SumoWorld):
             ped_position=np.array(position, dtype=float).reshape(-1, 2), conflict=self._conflict,
             lane_exit=abs(s["y"]) > self.half_width, crossed_left=s["y"] > self.half_width,
             crossed_right=s["y"] < -self.half_width,
+            road_users=tuple(self._road_user(u) for u in self.visible_users()),
         )
+
+    @staticmethod
+    def _road_user(u: SumoUser) -> RoadUser:
+        """A SUMO road user as a record (road frame; ``ax`` NaN: not measured)."""
+        x, y, length, width, heading = (float(v) for v in u.box[0])
+        vx, vy = u.velocity
+        return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=NAN, length=length,
+                        width=width)
+
+    def road_users_truth(self) -> tuple[RoadUser, ...]:
+        """Every SUMO road user within SENSOR_RANGE of the ego's centre at this step, seen or not,
+        as it truly is, sorted by id (those of ``Observation.road_users``)."""
+        return tuple(sorted((self._road_user(u) for u in self._users), key=lambda u: u.id))
 
     def ground_truth(self) -> GroundTruth:
         s = self.state

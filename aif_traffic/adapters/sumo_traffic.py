@@ -43,19 +43,18 @@ from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_net import find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
                                              passenger_connections, passenger_lanes)
+from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_point_mass
 from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
 from aif_traffic.route import FramePose
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vtype_ids
 
-SENSOR_RANGE = 150.0  # [m], as highway-env's traffic world
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
-BUS, TRUCK = ("bus", "coach", "tram"), ("truck", "trailer", "rail", "rail_urban", "rail_electric")
 NAN = float("nan")
 log = logging.getLogger(__name__)
 
@@ -127,26 +126,7 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
                         (warning,) if warning else ())
 
 
-@dataclass(frozen=True)
-class _User:
-    """A SUMO road user at one step: ``key`` "vehicle:ID" or "person:ID"; box (1, 5) in the road
-    frame; speed [m/s] along its heading; lane id and lane position [m] ("" off a lane)."""
-
-    key: str
-    uid: int
-    kind: str
-    box: np.ndarray
-    speed: float
-    lane: str
-    position: float
-
-    @property
-    def velocity(self) -> tuple[float, float]:
-        h = float(self.box[0, 4])
-        return self.speed * math.cos(h), self.speed * math.sin(h)
-
-
-class SumoTrafficWorld(SumoWorld):
+class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     """The traffic model on SUMO (see the module docstring)."""
 
     default_config = "sumo_nets/grid/grid.sumocfg"
@@ -244,43 +224,7 @@ class SumoTrafficWorld(SumoWorld):
         self.traci.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0 - math.degrees(heading), keepRoute=KEEP_ROUTE)
         self.traci.vehicle.setSpeed(EGO, max(speed, 0.0))
 
-    # -- SUMO's road users ----------------------------------------------------------------------
-    def _uid(self, key: str) -> int:
-        if key not in self._ids:
-            self._ids[key] = len(self._ids) + 1
-        return self._ids[key]
-
-    def _vehicle_kind(self, vid: str) -> str:
-        kind = self._kinds.get(vid)
-        if kind is None:
-            vclass = self.traci.vehicle.getVehicleClass(vid)
-            kind = "bicycle" if vclass == "bicycle" else "bus" if vclass in BUS else "truck" if vclass in TRUCK else "car"
-            self._kinds[vid] = kind
-        return kind
-
-    def _read_users(self) -> list[_User]:
-        """Every SUMO vehicle (not the ego) and person whose body centre lies within SENSOR_RANGE of
-        the ego's centre, read once per step."""
-        tr = self.traci
-        ex, ey, _, _ = self._pose()
-        users = []
-        for vid in tr.vehicle.getIDList():
-            if vid == EGO:
-                continue
-            box = self._centre_box(tr.vehicle.getPosition(vid), tr.vehicle.getAngle(vid), tr.vehicle.getLength(vid),
-                                   tr.vehicle.getWidth(vid))
-            if math.hypot(box[0, 0] - ex, box[0, 1] - ey) <= SENSOR_RANGE:
-                users.append(_User("vehicle:" + vid, self._uid("vehicle:" + vid), self._vehicle_kind(vid), box,
-                                   float(tr.vehicle.getSpeed(vid)), tr.vehicle.getLaneID(vid),
-                                   float(tr.vehicle.getLanePosition(vid))))
-        for pid in tr.person.getIDList():
-            box = self.person_body(pid)
-            if math.hypot(box[0, 0] - ex, box[0, 1] - ey) <= SENSOR_RANGE:
-                users.append(_User("person:" + pid, self._uid("person:" + pid), "pedestrian", box,
-                                   float(tr.person.getSpeed(pid)), "", 0.0))
-        self._users = users
-        return users
-
+    # -- SUMO's road users (reading them, what the ego sees: sumo_users.SumoRoadUsers) ----------
     def road_user_bodies(self) -> dict[str, np.ndarray]:
         """Bodies of SUMO's persons and vehicles near the ego (CONTACT_RADIUS), road frame (1, 5)
         boxes; reads this step's road users (:meth:`_read_users`)."""
@@ -309,31 +253,16 @@ class SumoTrafficWorld(SumoWorld):
                 return u.kind
         return "unknown"
 
-    def visible_users(self) -> list[_User]:
-        """The road users whose body has a corner (just inside) or its centre in line of sight from
-        the ego's centre, every other road user's body occluding."""
-        users = self._users
-        if not users:
-            return []
-        boxes = np.concatenate([u.box for u in users])  # (U, 5)
-        corners = geometry.box_corners(boxes) * 0.98 + boxes[:, None, :2] * 0.02  # (U, 4, 2)
-        points = np.concatenate([corners, boxes[:, None, :2]], axis=1)  # (U, 5, 2)
-        x, y, _, _ = self._pose()
-        crosses = geometry.segments_cross_boxes(np.array([x, y]), points, boxes)  # (U, 5, U)
-        own = np.eye(len(users), dtype=bool)[:, None, :]
-        seen = np.any(~np.any(crosses & ~own, axis=-1), axis=-1)
-        return [u for u, v in zip(users, seen) if v]
-
-    def _acceleration(self, u: _User) -> float:
+    def _acceleration(self, u: SumoUser) -> float:
         """A road user's realised acceleration over the last step [m/s^2] (its speed change; 0 on its
         first step)."""
         last = self._speeds.get(u.uid)
         return 0.0 if last is None or self.t == 0.0 else (u.speed - last) / DT
 
-    def _curvature(self, u: _User) -> float:
+    def _curvature(self, u: SumoUser) -> float:
         return lane_curvature(self.net, u.lane, u.position, self._curvatures) if u.lane else 0.0
 
-    def _road_user(self, u: _User, ax: float) -> RoadUser:
+    def _road_user(self, u: SumoUser, ax: float) -> RoadUser:
         x, y, length, width, heading = (float(v) for v in u.box[0])
         vx, vy = u.velocity
         return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=ax, length=length,
@@ -430,20 +359,6 @@ class SumoTrafficWorld(SumoWorld):
         is (road frame; ``ax`` NaN: not recorded), sorted by id (those of ``Observation.road_users``)."""
         users = [self._road_user(u, NAN) for u in self._users]
         return tuple(sorted(users, key=lambda u: u.id))
-
-    def lane_lines(self) -> list[dict]:
-        """The centre line of every lane of the net the ego's class may use and of every sidewalk
-        (not the junctions' crossings and walking areas), in the road frame, for drawing:
-        ``[{"centre": [[x, y], ...] [m], "width": w [m]}, ...]`` in the net's order."""
-        lines = []
-        for edge in self.net.getEdges(withInternal=True):
-            internal = edge.getFunction() != ""
-            for lane in edge.getLanes():
-                if (internal and not lane.allows("passenger")) or edge.getFunction() in ("crossing", "walkingarea"):
-                    continue
-                centre = [[round(float(px), 3) + 0.0, round(float(py), 3) + 0.0] for px, py in lane.getShape()]
-                lines.append({"centre": centre, "width": round(float(lane.getWidth()), 3)})
-        return lines
 
 
 __all__ = ["SENSOR_RANGE", "SumoTrafficWorld", "TrafficSetup", "prepare_traffic"]

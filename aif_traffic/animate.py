@@ -107,28 +107,37 @@ def _sight_lines(scenario, x: float, y: float):
 def animate_run(csv_path: str | Path, out: str | Path, fps: int = 5,
                 window: tuple[float, float] | None = None, start: float | None = None,
                 end: float | None = None, progress=None) -> Path:
-    """Write the animation of one run; returns the file.  ``window``: x extent around the ego [m]
-    (default :func:`sites_window` for Scenario 1, :data:`LANE_WINDOW` for Scenario 2,
-    :data:`TRAFFIC_WINDOW` for the traffic view); ``start``, ``end``: the part of the run drawn [s]
-    (:func:`cut_rows`); ``progress(done, total)``: called after each frame written."""
+    """Write the animation of one run; returns the file.  ``window``, ``start``, ``end``: as
+    :func:`build_animation`'s; ``progress(done, total)``: called after each frame written."""
     out = Path(out)
     if not (isinstance(fps, int) and 1 <= fps <= 60):
         raise ScenarioError("--fps", "", "frames per second, an integer in [1, 60]", fps)
-    scenario, d = load_run(csv_path)
     if out.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
         raise ScenarioError(str(out), "", "a .gif (MP4 needs ffmpeg, which is not installed here)")
     if out.suffix.lower() not in (".gif", ".mp4"):
         raise ScenarioError(str(out), "", "an output ending in .gif or .mp4")
+    fig, frame, frames = build_animation(csv_path, window, start, end)
+    return _save(fig, frame, frames, out, fps, DPI, progress)
+
+
+def build_animation(csv_path: str | Path, window: tuple[float, float] | None = None, start: float | None = None,
+                    end: float | None = None):
+    """(figure, frame function, number of frames) of one run: ``frame(i)`` draws frame ``i``
+    (row ``i`` of the rows kept) and returns the artists it changed.  ``window``: x extent around
+    the ego [m] (default :func:`sites_window` for Scenario 1, :data:`LANE_WINDOW` for Scenario 2,
+    :data:`TRAFFIC_WINDOW` for the traffic view); ``start``, ``end``: the part of the run drawn
+    [s] (:func:`cut_rows`)."""
+    scenario, d = load_run(csv_path)
     d = cut_rows(d, start, end)
     sidecar = read_sidecar(csv_path)
-    title = f"{scenario.name} ({sidecar.get('backend', '?')}, seed {sidecar.get('seed', '?')})"
     if kind_of(scenario.model).view == "traffic":
         fig, frame = _traffic_figure(csv_path, sidecar, scenario, d, window or TRAFFIC_WINDOW)
     else:
         layers = load_layers(csv_path, sidecar) if road_users_path(csv_path).is_file() else None
         fig, frame = _lane_figure(scenario, d, window, layers)
-    fig.suptitle(title, fontsize=FONT + 2, x=0.06, ha="left")
-    return _save(fig, frame, len(d["t"]), out, fps, DPI, progress)
+    fig.suptitle(f"{scenario.name} ({sidecar.get('backend', '?')}, seed {sidecar.get('seed', '?')})",
+                 fontsize=FONT + 2, x=0.06, ha="left")
+    return fig, frame, len(d["t"])
 
 
 def cut_rows(d: dict, start: float | None, end: float | None) -> dict:

@@ -76,7 +76,7 @@ class Observation:
     lane_exit: bool = False
     crossed_left: bool = False  # rumble strip: the ego is beyond the left lane edge
     crossed_right: bool = False
-    road_users: tuple[RoadUser, ...] = ()  # the ones in line of sight (traffic worlds)
+    road_users: tuple[RoadUser, ...] = ()  # the ones in line of sight (traffic worlds; SUMO Scenario 1, for the record)
     lanes: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (L, 2): centre y [m], direction (+1 the ego's, -1 oncoming)
     lane_width: float = float("nan")  # [m]
     speed_limit: float = float("nan")  # [m/s] of the ego's lane (traffic worlds)

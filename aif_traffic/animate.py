@@ -297,16 +297,7 @@ def _lane_figure(scenario, d: dict, window: tuple[float, float] | None, layers):
     _lane_legend(fig.add_subplot(grid[1, :3] if occlusion else grid[1, :]), grid[1, 3], fig, occlusion, layers)
     cursors = _side_panels(fig, [grid[2, i] for i in range(4)], kind, d, band=not occlusion)
 
-    if layers is None:
-        draw_layout(road, scenario)
-    else:  # the net's lanes; the occluders are the recorded stopped vehicles, drawn at each frame
-        lo, hi = np.nanmin(x) + window[0] - 5.0, np.nanmax(x) + window[1] + 5.0
-        draw_lanes(road, [(c, w) for c, w in ((clip_lane(c, lo, hi), w) for c, w in layers.lanes) if c.shape[0] >= 2])
-    road.set_ylim(y_lo, y_hi)
-    road.set_aspect("equal")
-    road.set_xlabel("x [m] along the road", fontsize=FONT)
-    road.set_ylabel("y [m] (+ left)", fontsize=FONT)
-    road.tick_params(labelsize=FONT)
+    _draw_road(road, scenario, layers, (np.nanmin(x) + window[0] - 5.0, np.nanmax(x) + window[1] + 5.0), (y_lo, y_hi))
     site_dots = [road.plot([], [], "o", ms=11, mec="black", zorder=7)[0] for _ in scenario.world.pedestrian_sites]
     sight = [road.plot([], [], lw=1.5, zorder=6)[0] for _ in scenario.world.pedestrian_sites]
     trail, = road.plot([], [], color="tab:green", lw=1.5, zorder=4)
@@ -347,6 +338,22 @@ def _lane_figure(scenario, d: dict, window: tuple[float, float] | None, layers):
         return [ego, trail, title, *site_dots, *sight, *cursors, *drawn]
 
     return fig, frame
+
+
+def _draw_road(road, scenario, layers, x_span: tuple[float, float], y_span: tuple[float, float]) -> None:
+    """The static road of the Scenario 1/2 view on ``road``: the scenario's lane edges, occluders
+    and sites, or with recorded ``layers`` the lanes over ``x_span`` [m] (the occluders are then the
+    recorded stopped vehicles, drawn at each frame); the extent ``y_span`` [m], equal scales."""
+    if layers is None:
+        draw_layout(road, scenario)
+    else:
+        lo, hi = x_span
+        draw_lanes(road, [(c, w) for c, w in ((clip_lane(c, lo, hi), w) for c, w in layers.lanes) if c.shape[0] >= 2])
+    road.set_ylim(*y_span)
+    road.set_aspect("equal")
+    road.set_xlabel("x [m] along the road", fontsize=FONT)
+    road.set_ylabel("y [m] (+ left)", fontsize=FONT)
+    road.tick_params(labelsize=FONT)
 
 
 class _UserLayer:

@@ -317,7 +317,7 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--render", action="store_true", help="also save highway-env's own frames as a GIF")
     q.set_defaults(func=cmd_run)
 
-    q = sub.add_parser("animate", help="a run as a top-down animation with the belief beside it")
+    q = sub.add_parser("animate", help="a run as a top-down animation with its belief and policy values below")
     q.add_argument("run", metavar="RUN.csv")
     q.add_argument("--out", default=None, help="run.gif (default) or run.mp4 (needs ffmpeg)")
     q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5)

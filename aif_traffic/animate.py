@@ -1,4 +1,4 @@
-"""``aif-traffic animate``: a run as a top-down animation with the driver's belief beside it.
+"""``aif-traffic animate``: a run as a top-down animation with the driver's belief below it.
 
 Reads a trajectory CSV and its JSON sidecar (for the scenario's layout).  Every view is
 :data:`WIDTH` × :data:`DPI` = 1360 px wide with its text at :data:`~aif_traffic.traffic_view.FONT`
@@ -26,9 +26,9 @@ through matplotlib's Pillow writer; MP4 through ffmpeg where it is installed.
 
 from __future__ import annotations
 
-import json
 import shutil
 from pathlib import Path
+from typing import Callable
 
 import matplotlib
 
@@ -42,10 +42,11 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 from aif_traffic import geometry, io  # noqa: E402
+from aif_traffic.io import read_sidecar  # noqa: E402
 from aif_traffic.kinds import kind_of  # noqa: E402
 from aif_traffic.plots import draw_layout  # noqa: E402
 from aif_traffic.runner import road_users_path  # noqa: E402
-from aif_traffic.scenario import EGO_LENGTH, EGO_WIDTH, ScenarioError, read_text_file, scenario_from_dict  # noqa: E402
+from aif_traffic.scenario import EGO_LENGTH, EGO_WIDTH, ScenarioError, scenario_from_dict  # noqa: E402
 from aif_traffic.traffic_view import (EGO_COLOUR, FONT, NO_USERS, SEEN_COLOUR, STOPPED, clip_lane,  # noqa: E402
                                       draw_lanes, load_layers, user_patch)
 
@@ -57,27 +58,6 @@ MAX_AHEAD = 120.0  # [m] and at most this far ahead of the ego
 WIDTH, DPI = 17.0, 80  # [in], [dots per inch]: frames 1360 px wide
 OCCLUDER_GREY, PEDESTRIAN_COLOUR = "0.35", "tab:purple"
 SITE_CMAP = "coolwarm"  # the sites' colour: P(pedestrian) from 0 (blue) to 1 (red)
-
-
-def read_sidecar(csv_path: str | Path) -> dict:
-    """The JSON sidecar beside a trajectory CSV, with the run's scenario as a table (a one-line
-    :class:`ScenarioError` naming the file otherwise)."""
-    csv_path = Path(csv_path)
-    side = csv_path.with_suffix(".json")
-    if not csv_path.is_file():
-        raise ScenarioError(str(csv_path), "", "an existing trajectory CSV")
-    if not side.is_file():
-        raise ScenarioError(str(side), "", "the run's JSON sidecar next to its CSV")
-    text = read_text_file(side, "the run's JSON sidecar")
-    try:
-        sidecar = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise ScenarioError(str(side), "", f"a JSON sidecar ({err})") from None
-    except RecursionError:
-        raise ScenarioError(str(side), "", "a JSON sidecar", found="too deep nesting") from None
-    if not isinstance(sidecar, dict) or not isinstance(sidecar.get("scenario"), dict):
-        raise ScenarioError(str(side), "scenario", "a JSON object with the run's scenario as a table")
-    return sidecar
 
 
 def load_run(csv_path: str | Path):
@@ -106,9 +86,10 @@ def _sight_lines(scenario, x: float, y: float):
 
 def animate_run(csv_path: str | Path, out: str | Path, fps: int = 5,
                 window: tuple[float, float] | None = None, start: float | None = None,
-                end: float | None = None, progress=None) -> Path:
+                end: float | None = None, progress: Callable[[int, int], None] | None = None) -> Path:
     """Write the animation of one run; returns the file.  ``window``, ``start``, ``end``: as
-    :func:`build_animation`'s; ``progress(done, total)``: called after each frame written."""
+    :func:`build_animation`'s; ``progress(done, frames)`` is called before the first frame and after
+    each one written."""
     out = Path(out)
     if not (isinstance(fps, int) and 1 <= fps <= 60):
         raise ScenarioError("--fps", "", "frames per second, an integer in [1, 60]", fps)
@@ -269,7 +250,8 @@ def _lane_legend(ax, cbar_cell, fig, occlusion: bool, layers) -> None:
                               label="in range, hidden from the driver"),
                         Patch(facecolor=PEDESTRIAN_COLOUR, edgecolor="black", label="pedestrian")]
         cax = fig.add_subplot(cbar_cell.subgridspec(2, 1, height_ratios=[1.0, 1.6])[0])  # its label below it
-        bar = fig.colorbar(ScalarMappable(Normalize(0.0, 1.0), plt.get_cmap(SITE_CMAP)), cax=cax, orientation="horizontal")
+        colours = ScalarMappable(Normalize(0.0, 1.0), plt.get_cmap(SITE_CMAP))
+        bar = fig.colorbar(colours, cax=cax, orientation="horizontal")
         bar.set_label("site colour: P(pedestrian at the site)", fontsize=FONT)
         bar.ax.tick_params(labelsize=FONT)
     else:
@@ -389,19 +371,22 @@ class _UserLayer:
         return self.artists
 
 
-def _save(fig, frame, frames: int, out: Path, fps: int, dpi: int, progress=None) -> Path:
+def _save(fig, frame, frames: int, out: Path, fps: int, dpi: int,
+          progress: Callable[[int, int], None] | None = None) -> Path:
     """Render ``frames`` frames of ``frame(i)`` to ``out`` (GIF or MP4) at ``dpi``, atomically
     (each frame drawn once: ``FuncAnimation`` draws every frame twice on a non-interactive canvas);
-    ``progress(done, frames)`` after each frame when given."""
+    ``progress(done, frames)`` before the first frame and after each."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.stem}.part{out.suffix}")
     writer = animation.PillowWriter(fps=fps) if out.suffix.lower() == ".gif" else animation.FFMpegWriter(fps=fps)
     try:
         with writer.saving(fig, str(tmp), dpi):
+            if progress:
+                progress(0, frames)
             for i in range(frames):
                 frame(i)
                 writer.grab_frame()
-                if progress is not None:
+                if progress:
                     progress(i + 1, frames)
     finally:
         plt.close(fig)

@@ -79,7 +79,8 @@ def test_the_legends_name_the_sites_colours_and_the_lines_of_sight(run_1c):
     fig, frame, _ = build_animation(run_1c)
     frame(0)
     texts = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
-    assert {"sight line to site: clear", "sight line: blocked", "occluder", "pedestrian site (colour: belief)"} <= set(texts)
+    want = {"sight line to site: clear", "sight line: blocked", "occluder", "pedestrian site (colour: belief)"}
+    assert want <= set(texts)
     bars = [ax for ax in fig.axes if ax.get_xlabel().startswith("site colour: P(pedestrian")]
     assert len(bars) == 1 and bars[0].get_xlim() == (0.0, 1.0)
     plt.close(fig)
@@ -91,7 +92,7 @@ def test_start_and_end_cut_the_run_and_progress_counts_the_frames(run_1c, tmp_pa
     assert _gif(out).n_frames == 4  # t = 0.4, 0.6, 0.8, 1.0
     calls = []
     animate_run(run_1c, tmp_path / "p.gif", start=1.6, progress=lambda i, n: calls.append((i, n)))
-    assert calls == [(1, 3), (2, 3), (3, 3)]  # t = 1.6, 1.8, 2.0
+    assert calls == [(0, 3), (1, 3), (2, 3), (3, 3)]  # before the first frame, then t = 1.6, 1.8, 2.0
 
 
 @pytest.mark.parametrize("cut, needle", [
@@ -137,7 +138,8 @@ def test_the_urban_animation_draws_the_bus_the_other_traffic_and_the_lanes(urban
     road = _road(fig)
     at_27 = [r for r in users if r["step"] == 27.0]
     grey = [p for p in road.patches if p.get_facecolor() == to_rgba(OCCLUDER_GREY)]
-    assert len(grey) == sum(np.hypot(r["vx"], r["vy"]) <= 0.1 and r["seen"] == 1.0 for r in at_27) >= 1  # stopped: occluders
+    stopped_seen = sum(np.hypot(r["vx"], r["vy"]) <= 0.1 and r["seen"] == 1.0 for r in at_27)
+    assert len(grey) == stopped_seen >= 1  # stopped vehicles, the occluders, filled grey
     dashed = [p for p in road.patches if p.get_linestyle() == "--"]
     assert len(dashed) == sum(r["seen"] == 0.0 for r in at_27) >= 1  # hidden ones as dashed outlines
     lanes = [p for p in road.patches if p.get_facecolor() == to_rgba("0.86")]

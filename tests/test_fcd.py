@@ -139,8 +139,10 @@ def test_sumo_run_lands_where_sumo_put_the_ego(tmp_path, capsys):
         world.close()
     csv = traj.to_csv(output_path(tmp_path, scenario, "sumo", 0))
     xml = _export(csv, capsys)
-    ego = [v for _, v in sumolib.xml.parse_fast_nested(str(xml), "timestep", ["time"], "vehicle", ["id", "x", "y", "angle"])]
-    assert len(ego) == len(seen) == len(traj.rows)
+    vehicles = [v for _, v in sumolib.xml.parse_fast_nested(str(xml), "timestep", ["time"], "vehicle",
+                                                            ["id", "x", "y", "angle"])]
+    ego = [v for v in vehicles if v.id == "ego"]  # beside it the recorded road users (the parked occluders)
+    assert len(ego) == len(seen) == len(traj.rows) and len(vehicles) > len(ego)
     for v, row, (x, y, angle) in zip(ego[1:], traj.rows[1:], seen[1:]):  # after each step
         turn = math.radians(90.0 - angle) - row["heading"]  # SUMO's body angle minus the run's [rad]
         assert abs(float(v.x) - x) <= EGO_LENGTH / 2 * (1 - math.cos(turn)) + 1e-3

@@ -58,6 +58,18 @@ def _positive_float(what: str):
     return parse
 
 
+def _time_s(what: str):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a time in seconds for {what}, got {text!r}") from None
+        if not (math.isfinite(value) and value >= 0.0):
+            raise argparse.ArgumentTypeError(f"expected a time in seconds >= 0 for {what}, got {text!r}")
+        return value
+    return parse
+
+
 SEED = _int_in(0, MAX_SEED, "a seed")
 WORKERS = _int_in(1, 1024, "a number of processes")
 
@@ -108,7 +120,8 @@ def cmd_animate(args) -> int:
     out = args.out or str(Path(args.run).with_suffix(".gif"))
     _writable_file(out, "--out")
     with progress_bar(None, "animate", unit="frame") as bar:
-        path = animate_run(args.run, out, fps=args.fps, progress=lambda done, total: bar.set(done, total))
+        path = animate_run(args.run, out, fps=args.fps, start=args.start, end=args.end,
+                           progress=lambda done, total: bar.set(done, total))
     print(path)
     return 0
 
@@ -385,10 +398,14 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--render", action="store_true", help="also save highway-env's own frames as a GIF")
     q.set_defaults(func=cmd_run)
 
-    q = sub.add_parser("animate", help="a run as a top-down animation with the belief beside it")
+    q = sub.add_parser("animate", help="a run as a top-down animation with its belief and policy values below")
     q.add_argument("run", metavar="RUN.csv", help="a trajectory CSV with its JSON sidecar beside it")
     q.add_argument("--out", default=None, help="RUN.gif (default) or a .mp4 (needs ffmpeg)")
     q.add_argument("--fps", type=_int_in(1, 60, "frames per second"), default=5, help="frames per second")
+    q.add_argument("--start", type=_time_s("--start"), default=None, metavar="S",
+                   help="draw the run from this time [s] (default: its start)")
+    q.add_argument("--end", type=_time_s("--end"), default=None, metavar="S",
+                   help="draw the run up to this time [s] (default: its end)")
     q.set_defaults(func=cmd_animate)
 
     q = sub.add_parser("plot", help="plot trajectory CSVs (one: Fig. 3's panels; several: overlaid)")

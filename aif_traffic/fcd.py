@@ -1,8 +1,8 @@
 """A run as SUMO fcd-output XML (``aif-traffic export-fcd``), for sumolib and SUMO's trajectory tools.
 
 One ``<timestep time="t">`` per row of the trajectory CSV; in it the ego (``<vehicle id="ego"
-type="ego">``) and, where the run recorded them (``<stem>.road_users.csv``, traffic runs), the
-other road users in sensor range at that step: cars, trucks, buses and bicycles as ``<vehicle>``
+type="ego">``) and, where the run recorded them (``<stem>.road_users.csv``: traffic runs and SUMO
+Scenario 1 runs), the other road users in sensor range at that step: cars, trucks, buses and bicycles as ``<vehicle>``
 (``type`` their kind), pedestrians as ``<person>``.  Attributes are in the order SUMO 1.28 writes
 them (sumolib's ``parse_fast`` needs that order): vehicles ``id x y angle type speed pos lane
 slope``, persons ``id x y angle type speed edge slope``.

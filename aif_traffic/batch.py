@@ -57,6 +57,7 @@ class RunSpec:
     overrides: tuple[str, ...]  # --set assignments applied before the grid's
     name: str  # the scenario's name
     csv: str  # output path
+    fcd: bool = False  # SUMO: also its fcd-output, seed<k>.fcd.xml beside the CSV
 
     @property
     def assignments(self) -> list[str]:
@@ -66,8 +67,8 @@ class RunSpec:
         """What determines the run's bytes: the scenario file's content, overrides, grid, seed, backend
         and the package's version (a new version redoes the runs of an old one)."""
         text = Path(self.scenario_file).read_bytes()
-        blob = json.dumps([hashlib.sha256(text).hexdigest(), self.assignments, self.seed, self.backend,
-                           package_version()])
+        what = [hashlib.sha256(text).hexdigest(), self.assignments, self.seed, self.backend, package_version()]
+        blob = json.dumps(what + (["fcd"] if self.fcd else []))
         return hashlib.sha256(blob.encode()).hexdigest()
 
 
@@ -162,11 +163,13 @@ def _slug(grid: tuple[tuple[str, str], ...]) -> str:
 
 
 def expand(scenario_files: Sequence[str], seeds: Sequence[int], grid: Sequence[tuple[str, list[str]]],
-           out_dir: str | Path, backend: str | None = None, overrides: Sequence[str] = ()) -> list[RunSpec]:
+           out_dir: str | Path, backend: str | None = None, overrides: Sequence[str] = (),
+           fcd: bool = False) -> list[RunSpec]:
     """The cross product of scenarios, grid values and seeds, each validated before anything runs.
 
     Outputs: ``DIR/<scenario>/<backend>/seed<k>.csv``, or ``DIR/<scenario>/<backend>/<grid>/seed<k>.csv``
-    when there is a grid.  Raises :class:`ScenarioError` for the first combination that does not validate.
+    when there is a grid (``fcd``: and SUMO's fcd-output ``seed<k>.fcd.xml`` beside it, SUMO runs
+    only).  Raises :class:`ScenarioError` for the first combination that does not validate.
     """
     from aif_traffic.scenario import resolve_scenario
 
@@ -185,12 +188,15 @@ def expand(scenario_files: Sequence[str], seeds: Sequence[int], grid: Sequence[t
             assignments = list(overrides) + [f"{k}={v}" for k, v in combo]
             scenario = load_scenario(path, assignments)
             be = backend or scenario.world.backend
+            if fcd and be != "sumo":
+                raise ScenarioError("--fcd", "", f"runs on the sumo backend (SUMO writes fcd-output; {scenario.name} "
+                                    f"runs on {be})")
             folder = Path(scenario.name) / be
             if combo:
                 folder = folder / _slug(tuple(combo))
             for seed in seeds:
                 csv = io.path_under(out_dir, folder / f"seed{seed}.csv")
-                specs.append(RunSpec(str(path), seed, be, tuple(combo), tuple(overrides), scenario.name, str(csv)))
+                specs.append(RunSpec(str(path), seed, be, tuple(combo), tuple(overrides), scenario.name, str(csv), fcd))
     seen: set[str] = set()
     for dup in (s.csv for s in specs):
         if dup in seen:
@@ -213,8 +219,18 @@ def _users_match(csv: Path, batch_info: dict) -> bool:
     return want is None or (road_users_path(csv).is_file() and want == _sha256(road_users_path(csv)))
 
 
+def _fcd_matches(csv: Path, batch_info: dict) -> bool:
+    """The fcd-output beside ``csv`` matches the checksum the sidecar records (none recorded: no --fcd)."""
+    from aif_traffic.adapters.sumo_options import SumoRun
+
+    want = batch_info.get("fcd_sha256")
+    path = SumoRun.beside(csv).fcd_path
+    return want is None or (path.is_file() and want == _sha256(path))
+
+
 def finished(spec: RunSpec) -> dict | None:
-    """The sidecar of a run that completed with this spec (key and CSV checksums match), else None."""
+    """The sidecar of a run that completed with this spec (key and checksums of its CSVs and
+    fcd-output match), else None."""
     csv = Path(spec.csv)
     side = csv.with_suffix(".json")
     if not (csv.is_file() and side.is_file()):
@@ -222,7 +238,8 @@ def finished(spec: RunSpec) -> dict | None:
     try:
         data = json.loads(side.read_text())
         info = data.get("batch", {})
-        if info.get("key") == spec.key() and info.get("csv_sha256") == _sha256(csv) and _users_match(csv, info):
+        if (info.get("key") == spec.key() and info.get("csv_sha256") == _sha256(csv) and _users_match(csv, info)
+                and _fcd_matches(csv, info)):
             return data
     except (ValueError, KeyError, OSError, AttributeError):
         return None  # unreadable or foreign sidecar: the run is redone
@@ -232,17 +249,21 @@ def finished(spec: RunSpec) -> dict | None:
 def execute(spec: RunSpec) -> RunRecord:
     """Run one spec and write its CSV and sidecar (atomically, sidecar last).  Never raises: a
     failure is returned as a record with the error message."""
+    from aif_traffic.adapters.sumo_options import SumoRun
     from aif_traffic.runner import road_users_path, run_scenario
 
     start = time.perf_counter()
     try:
         scenario = load_scenario(spec.scenario_file, spec.assignments)
-        traj = run_scenario(scenario, seed=spec.seed, backend=spec.backend)
         csv = Path(spec.csv)
+        sumo_run = SumoRun.beside(csv, fcd=spec.fcd) if spec.backend == "sumo" else None  # SUMO's outputs beside it
+        traj = run_scenario(scenario, seed=spec.seed, backend=spec.backend, sumo_run=sumo_run)
         io.atomic_write_text(csv, traj.csv_text())
         side = traj.sidecar()
         side["batch"] = {"key": spec.key(), "csv_sha256": _sha256(csv), "grid": dict(spec.grid),
                          "overrides": list(spec.overrides)}
+        if spec.fcd:
+            side["batch"]["fcd_sha256"] = _sha256(sumo_run.fcd_path)
         users = traj.road_users_csv_text()
         if users is not None:
             side["batch"]["road_users_sha256"] = _sha256(io.atomic_write_text(road_users_path(csv), users))

@@ -76,19 +76,33 @@ def cmd_run(args) -> int:
 
     scenario = load_scenario(args.scenario, args.set)
     seed = scenario.seed if args.seed is None else args.seed
-    output_path(args.out, scenario, args.backend or scenario.world.backend, seed)  # refused before the run if outside
+    backend = args.backend or scenario.world.backend
+    sumo_run = _sumo_run(scenario, backend, output_path(args.out, scenario, backend, seed), args)  # refused before the run
     if args.render:
         traj = _run_rendered(scenario, seed, args)
     else:
-        traj = run_scenario(scenario, seed=seed, backend=args.backend)
+        traj = run_scenario(scenario, seed=seed, backend=args.backend, sumo_run=sumo_run)
     csv = traj.to_csv(output_path(args.out, scenario, traj.backend, seed))
     print(csv)
     if args.render:
         print(csv.with_suffix(".frames.gif"))
+    if args.fcd:
+        print(sumo_run.fcd_path)
     for key, value in traj.metrics.items():
         print(f"  {key:>14} = {value:.3f}" if isinstance(value, float) else f"  {key:>14} = {value}")
     print(f"  decision median {traj.timing['decision_median_ms']:.1f} ms over {traj.timing['decisions']} steps")
     return 0
+
+
+def _sumo_run(scenario, backend: str, csv: Path, args):
+    """The run's SUMO side (its folder and stem for SUMO's outputs, --fcd, --gui), checked:
+    --fcd and --gui need the sumo backend, --gui a display."""
+    from aif_traffic.adapters import check_run
+    from aif_traffic.adapters.sumo_options import SumoRun
+
+    run = SumoRun.beside(csv, fcd=args.fcd, gui=getattr(args, "gui", False))
+    check_run(scenario, backend, run)
+    return run
 
 
 def _run_rendered(scenario, seed: int, args):
@@ -99,7 +113,7 @@ def _run_rendered(scenario, seed: int, args):
     from aif_traffic.runner import output_path, run_episode
 
     if (args.backend or scenario.world.backend) != "highway":
-        raise ScenarioError(scenario.source, "--render", "the highway backend (SUMO renders in sumo-gui)")
+        raise ScenarioError(scenario.source, "--render", "the highway backend (on SUMO, --gui watches the run in sumo-gui)")
     frames = []
     world = kind_of(scenario.model).load("highway_world")(scenario, render_mode="rgb_array")
     try:
@@ -198,7 +212,8 @@ def cmd_batch(args) -> int:
     from aif_traffic.extras import require
 
     seeds = parse_seeds(args.seeds)
-    specs = expand(args.scenarios, seeds, parse_grid(args.grid), args.out, backend=args.backend, overrides=args.set)
+    specs = expand(args.scenarios, seeds, parse_grid(args.grid), args.out, backend=args.backend, overrides=args.set,
+                   fcd=args.fcd)
     if any(s.backend == "sumo" for s in specs):
         require("sumo")
     if args.engine == "dask":
@@ -303,6 +318,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_set(q)
     q.add_argument("--out", default="out")
     q.add_argument("--render", action="store_true", help="also save highway-env's own frames as a GIF")
+    q.add_argument("--fcd", action="store_true", help="SUMO: also write SUMO's fcd-output (every road user's "
+                   "position each step) as RUN.fcd.xml beside the CSV")
+    q.add_argument("--gui", action="store_true", help="SUMO: watch the run in sumo-gui (needs a display)")
     q.set_defaults(func=cmd_run)
 
     q = sub.add_parser("animate", help="a run as a top-down animation with the belief beside it")
@@ -346,6 +364,8 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)")
     q.add_argument("--out", default="out")
     q.add_argument("--quiet", action="store_true", help="no progress bar (logs only)")
+    q.add_argument("--fcd", action="store_true", help="SUMO: also write each run's SUMO fcd-output as "
+                   "seed<k>.fcd.xml beside its CSV")
     q.set_defaults(func=cmd_batch)
 
     q = sub.add_parser("list", help="the scenarios shipped with the package (run them by name)")

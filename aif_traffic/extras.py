@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 
-EXTRAS = {"sumo": ("libsumo", "sumolib"), "dask": ("distributed",)}
+EXTRAS = {"sumo": ("libsumo", "sumolib", "traci"), "dask": ("distributed",)}
 WHAT = {"sumo": "the SUMO backend", "dask": "the Dask engine"}
 
 

@@ -184,13 +184,14 @@ def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario | None = 
     return traj
 
 
-def run_scenario(scenario: Scenario, seed: int | None = None, backend: str | None = None) -> Trajectory:
-    """Make the world and the agent of a scenario and run one episode."""
+def run_scenario(scenario: Scenario, seed: int | None = None, backend: str | None = None, sumo_run=None) -> Trajectory:
+    """Make the world and the agent of a scenario and run one episode (``sumo_run``: a SUMO
+    world's output folder, ``--fcd``, ``--gui``: :class:`~aif_traffic.adapters.sumo_options.SumoRun`)."""
     from aif_traffic.adapters import make_world
     from aif_traffic.models import make_agent
 
     seed = scenario.seed if seed is None else seed
-    world = make_world(scenario, backend)
+    world = make_world(scenario, backend, sumo_run=sumo_run)
     try:
         if scenario.world.occluders_from_simulation:  # the driver's copy of the scene, read at the start
             world.reset(seed)

@@ -152,6 +152,10 @@ class World:
     sumo_config: str = spec("", doc="SUMO configuration for the sumo backend")
     sumo_warmup: float = spec(0.0, lo=0.0, hi=600.0, unit="s", doc="SUMO runs this long before the ego enters "
                               "(background traffic fills the street, buses reach their stops)")
+    sumo_options: list[str] = spec(factory=list, doc="SUMO: extra command-line options for sumo, as tokens "
+                                   '(["--tripinfo-output", "trips.xml", "--time-to-teleport", "-1"]); output files '
+                                   "are relative to the run's folder and written beside its CSV as <stem>.<name> "
+                                   "(aif_traffic.adapters.sumo_options)")
     steering_noise: float = spec(0.003, lo=0.0, hi=1.0, unit="rad/s", doc="white noise on the steering rate (timesharing; "
                                  "the paper's 0.001 in the paper profile)")
     glance_noise: tuple[float, float] = spec((0.05, 0.005), doc="[m, rad] timesharing: σ_∞ of an on-road look at y and θ "

@@ -8,8 +8,10 @@ before SUMO starts.
 
 SUMO configurations are inputs only: an option or an element that makes SUMO write a file is
 refused.  SUMO writes any file its configuration names (``<summary-output value="/any/path"/>``, a
-detector's ``file="..."`` in an additional file), which would put files outside ``--out`` or
-overwrite a user's own; the run folder is the only place this package writes to.  Refused: every
+detector's ``file="..."`` in an additional file) relative to the configuration's folder, which
+would put files outside ``--out`` or overwrite a user's own; the run folder is the only place this
+package writes to, and SUMO's outputs are asked for in the scenario's ``world.sumo_options``
+(:mod:`aif_traffic.adapters.sumo_options`), whose files go beside the run's CSV.  Refused: every
 option in the ``<output>`` section; options named ``*-output``, ``*-dump``, ``*.file``,
 ``*.output`` or ``*-prefix``, the ``log``/``message-log``/``error-log`` reports and the ``save-*``
 options, wherever they sit; and in the route and additional files, any element with a ``file``
@@ -123,7 +125,8 @@ def check_inputs_only(config: Path) -> None:
             tag = str(option.tag)
             if section.tag == "output" or _writes(tag):
                 raise ScenarioError(str(config), f"{section.tag}/{tag}", "a configuration without output options "
-                                    "(SUMO would write the file it names; this package writes only under --out)",
+                                    "(SUMO would write the file it names outside the run's output folder; name "
+                                    "SUMO's outputs in the scenario's world.sumo_options, written beside the run's CSV)",
                                     option.get("value", ""))
     for section in root:
         for option in section:

@@ -6,7 +6,7 @@ from aif_traffic.adapters.base import World
 from aif_traffic.scenario import Scenario, ScenarioError
 
 
-def _highway(scenario: Scenario, env=None) -> World:
+def _highway(scenario: Scenario, env=None, sumo_run=None) -> World:
     from aif_traffic.kinds import kind_of
 
     world = kind_of(scenario.model).load("highway_world")
@@ -28,8 +28,8 @@ def _sumo_world_class(scenario: Scenario):
     return kind.load("sumo")
 
 
-def _sumo(scenario: Scenario, env=None) -> World:
-    return _sumo_world_class(scenario)(scenario)
+def _sumo(scenario: Scenario, env=None, sumo_run=None) -> World:
+    return _sumo_world_class(scenario)(scenario, run=sumo_run)
 
 
 BACKENDS = {"highway": _highway, "sumo": _sumo}
@@ -45,18 +45,39 @@ def check_world(scenario: Scenario, backend: str | None = None) -> list[str]:
     return _sumo_world_class(scenario).check(scenario) if name == "sumo" else []
 
 
-def make_world(scenario: Scenario, backend: str | None = None, env=None) -> World:
+def check_run(scenario: Scenario, backend: str | None = None, sumo_run=None) -> None:
+    """Refuse, in one line, a :class:`~aif_traffic.adapters.sumo_options.SumoRun` asking for what
+    only SUMO gives (``fcd``, ``gui``) on the highway backend, and ``gui`` where there is no display
+    (before anything runs or is written)."""
+    name = backend or scenario.world.backend
+    if sumo_run is None:
+        return
+    why = {"--fcd": "SUMO writes the fcd-output", "--gui": "sumo-gui shows SUMO's runs; --render saves highway-env's "
+           "own frames"}
+    for flag, wanted in (("--fcd", sumo_run.fcd), ("--gui", sumo_run.gui)):
+        if wanted and name != "sumo":
+            raise ScenarioError(flag, "", f"a run on the sumo backend ({why[flag]}; this run of {scenario.name} is on "
+                                f"{name})")
+    from aif_traffic.adapters.sumo_options import check_display
+
+    check_display(sumo_run)
+
+
+def make_world(scenario: Scenario, backend: str | None = None, env=None, sumo_run=None) -> World:
     """The world of ``scenario`` on ``backend`` (default: the scenario's ``world.backend``).
 
     env: a highway-env environment the user already made (``gymnasium.make("merge-v0")``), for
-    the traffic model: the AIF ego takes its ego's place."""
+    the traffic model: the AIF ego takes its ego's place.  sumo_run: a SUMO world's
+    :class:`~aif_traffic.adapters.sumo_options.SumoRun` (its output folder, ``--fcd``, ``--gui``),
+    checked by :func:`check_run`."""
     name = backend or scenario.world.backend
     if name not in BACKENDS:
         raise ScenarioError(scenario.source, "world.backend", "one of " + ", ".join(repr(b) for b in BACKENDS), name)
     if env is not None and (name != "highway" or scenario.model != "traffic"):
         raise ScenarioError(scenario.source, "model", "the traffic model on the highway backend for a given env",
                             scenario.model)
-    return BACKENDS[name](scenario, env)
+    check_run(scenario, name, sumo_run)
+    return BACKENDS[name](scenario, env, sumo_run)
 
 
-__all__ = ["BACKENDS", "World", "check_world", "make_world"]
+__all__ = ["BACKENDS", "World", "check_run", "check_world", "make_world"]

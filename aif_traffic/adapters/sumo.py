@@ -27,18 +27,29 @@ scenario (``ego.route`` / ``ego.edges``, checked against the net by
 vehicle types the worlds use (:data:`PROJECT_TYPES`: ``ego``, ``parked`` for the occluders,
 ``walker`` for the pedestrians) are added when SUMO starts, unless the configuration's files define
 a type of that id: then theirs is used as it is.
+
+Run: a :class:`~aif_traffic.adapters.sumo_options.SumoRun` gives a world its run's folder (the
+files of ``world.sumo_options`` and of ``--fcd`` are written there, beside the CSV), SUMO's message
+log (:mod:`aif_traffic.adapters.sumo_messages`: SUMO's warnings in Python's log) and its
+connection: libsumo in this process, or traci to a ``sumo`` or ``sumo-gui`` process (``--gui``);
+the world is the same either way.
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
 import logging
 import math
+import subprocess
 from abc import ABC, abstractmethod
 
 import numpy as np
 
 from aif_traffic import geometry
+from aif_traffic.adapters.sumo_messages import SumoMessages
 from aif_traffic.adapters.sumo_net import SumoSetup, prepare
+from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
 from aif_traffic.records import Action, GroundTruth, Observation
@@ -58,6 +69,21 @@ PROJECT_TYPES = {
 log = logging.getLogger(__name__)
 
 
+def _start_process(traci, cmd: list[str]) -> None:
+    """Start a SUMO process and connect traci to it on a free port (a process that fails is not
+    started again), its stdout and traci's own prints ("Retrying in 1 seconds") kept off ours
+    (logged at DEBUG); SUMO's warnings come through the message log."""
+    from sumolib.miscutils import getFreeSocketPort
+
+    said = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(said):
+            traci.start(cmd, port=getFreeSocketPort(), stdout=subprocess.DEVNULL)
+    finally:
+        if said.getvalue().strip():
+            log.debug("traci: %s", " ".join(said.getvalue().split()))
+
+
 class SumoBusyError(RuntimeError):
     """libsumo runs one simulation per process: a second concurrent start is refused."""
 
@@ -73,7 +99,7 @@ class SumoWorld(ABC):
 
     default_config = "sumo_nets/occlusion/occlusion.sumocfg"
 
-    def __init__(self, scenario: Scenario):
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):
         self.scenario = scenario
         self.setup: SumoSetup = prepare(scenario, self.default_config)
         for warning in self.setup.warnings:
@@ -84,6 +110,15 @@ class SumoWorld(ABC):
         self.half_width = scenario.world.lane_width / 2.0
         self.t = 0.0
         self._started = False
+        self._init_run(run)
+
+    def _init_run(self, run: SumoRun | None) -> None:
+        """Where SUMO writes and through what (:class:`SumoRun`; none: libsumo, no outputs), and
+        the scenario's checked ``world.sumo_options`` as SUMO's arguments for it."""
+        self.run = SumoRun() if run is None else run
+        check_display(self.run)
+        self.sumo_arguments = option_arguments(self.scenario, self.setup.options, self.run)
+        self._messages: SumoMessages | None = None
 
     @classmethod
     def check(cls, scenario: Scenario) -> list[str]:
@@ -136,24 +171,46 @@ class SumoWorld(ABC):
 
     # -- life cycle -----------------------------------------------------------------------------
     def _start(self, seed: int):
-        """Start libsumo on the configuration (seeded by ``seed``; one simulation per process) and
-        return its module."""
-        import libsumo as traci
-
+        """Start SUMO on the configuration (seeded by ``seed``; one simulation per process) through
+        the run's connection -- libsumo in this process, or traci to a ``sumo`` or ``sumo-gui``
+        process (:class:`SumoRun`) -- and return its module (the same API either way)."""
         if SumoWorld._running is not None and SumoWorld._running is not self:
             raise SumoBusyError("libsumo already runs a simulation in this process; close that world first "
                                 "(batches run one process per run)")
         if self._started:
-            traci.close()
+            self._close_simulation()
+        if self.run.connection == "traci":
+            import traci
+        else:
+            import libsumo as traci
+        self._messages = SumoMessages(self.run.folder, self.run.stem)
+        binary = sumo_binary(self.run.binary) if self.run.connection == "traci" else "sumo"
+        gui = ["--start", "true", "--quit-on-end", "true"] if self.run.gui else []
+        cmd = [binary, "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
+               "--collision.check-junctions", "true", "--collision.mingap-factor", "0", "--seed", str(seed),
+               "--no-step-log", "true", *self._messages.arguments(), "--begin", "0", *gui, *self.sumo_arguments]
         try:
-            traci.start(["sumo", "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
-                         "--collision.check-junctions", "true", "--collision.mingap-factor", "0",
-                         "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true", "--begin", "0"])
+            if self.run.connection == "traci":
+                _start_process(traci, cmd)
+            else:
+                traci.start(cmd)
         except Exception as err:  # noqa: BLE001 - libsumo raises TraCIException or FatalTraCIError
-            raise ScenarioError(str(self.config), "", f"a configuration SUMO can load ({err})") from None
+            self._messages.close()
+            what = "sumo-gui to start and connect" if self.run.gui else "a configuration SUMO can load"
+            raise ScenarioError(str(self.config), "", f"{what} ({' '.join(str(err).split())})") from None
         SumoWorld._running, self._started = self, True
         self.traci = traci
         return traci
+
+    def _close_simulation(self) -> None:
+        """Close the running simulation and log what SUMO warned of (:class:`SumoMessages`)."""
+        self._started = False
+        try:
+            self.traci.close()
+        finally:
+            if self._messages is not None:
+                self._messages.close()
+                self._messages = None
 
     def reset(self, seed: int) -> Observation:
         traci = self._start(seed)
@@ -313,8 +370,7 @@ class SumoWorld(ABC):
 
     def close(self) -> None:
         if self._started:
-            self.traci.close()
-            self._started = False
+            self._close_simulation()
         if SumoWorld._running is self:
             SumoWorld._running = None
 
@@ -324,8 +380,8 @@ class SumoOcclusionWorld(SumoWorld):
 
     default_config = "sumo_nets/occlusion/occlusion.sumocfg"
 
-    def __init__(self, scenario: Scenario):
-        super().__init__(scenario)
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):
+        super().__init__(scenario, run)
         self.sites = np.array([[p.x, p.y] for p in scenario.world.pedestrian_sites], dtype=float).reshape(-1, 2)
         self.present = [p.present for p in scenario.world.pedestrian_sites]
         self.walks = list(self.setup.walks)  # per site: the (from, to) edges its person walks

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from aif_traffic.adapters.sumo_options import ParsedOption, parse_options
 from aif_traffic.resources import DATA
 from aif_traffic.scenario import EGO_LENGTH, Scenario, ScenarioError, check_scenario
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, routes_in, vtype_ids
@@ -61,7 +62,8 @@ class SumoSetup:
     """What a SUMO world needs from its files, read and checked once.
 
     net: the sumolib network; walks: per pedestrian site, the (from, to) edges its person walks
-    (the occlusion world's); warnings: one line each, for the log or ``aif-traffic validate``."""
+    (the occlusion world's); warnings: one line each, for the log or ``aif-traffic validate``;
+    options: the scenario's ``world.sumo_options`` (:func:`~aif_traffic.adapters.sumo_options.parse_options`)."""
 
     files: SumoFiles
     net: Any
@@ -69,6 +71,7 @@ class SumoSetup:
     types: frozenset[str]
     walks: tuple[tuple[str, str], ...] = ()
     warnings: tuple[str, ...] = ()
+    options: tuple[ParsedOption, ...] = ()  # world.sumo_options, checked
 
 
 def find_config(scenario: Scenario, default: str) -> Path:
@@ -229,14 +232,15 @@ def crossing_walks(scenario: Scenario, net) -> tuple[tuple[str, str], ...]:
 def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
     """Read and check everything a SUMO world of ``scenario`` needs (see the module's docstring)."""
     config = find_config(scenario, default_config)
-    check_inputs_only(config)  # SUMO writes nothing outside --out
+    check_inputs_only(config)  # the configuration writes nothing (outputs: world.sumo_options, under --out)
     files = read_files(config)
     net = read_net(files.net)
     route = ego_route(scenario, files, net)
     if scenario.ego.depart_pos is not None:  # the start moved: the checks against the start again
         check_scenario(dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x=route.start_x)))
     walks = crossing_walks(scenario, net)  # none without pedestrian sites
-    return SumoSetup(files, net, route, frozenset(vtype_ids(files)), walks, route_length_warnings(scenario, route))
+    return SumoSetup(files, net, route, frozenset(vtype_ids(files)), walks, route_length_warnings(scenario, route),
+                     parse_options(scenario))
 
 
 __all__ = ["EgoRoute", "SumoSetup", "crossing_walks", "ego_route", "find_config", "prepare", "read_net", "route_edges",

@@ -41,6 +41,7 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_net import find_config, read_net, route_edges, route_ids
+from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
                                              passenger_connections, passenger_lanes)
 from aif_traffic.kinematics import step_point_mass
@@ -66,7 +67,8 @@ class TrafficSetup:
 
     route: the ego's route as a lane frame; start_s, start_r: the ego's centre at the start in that
     frame [m]; start_speed [m/s]; key: the scenario key the route came from; types: the vehicle
-    types the files define; warnings: one line each."""
+    types the files define; warnings: one line each; options: the scenario's checked
+    ``world.sumo_options``."""
 
     files: SumoFiles
     net: Any
@@ -77,6 +79,7 @@ class TrafficSetup:
     start_speed: float
     types: frozenset[str]
     warnings: tuple[str, ...] = ()
+    options: tuple[ParsedOption, ...] = ()  # world.sumo_options, checked
 
 
 def _check_passenger_route(edges: list, where) -> None:
@@ -124,7 +127,7 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
     return TrafficSetup(files, net, route, key, start_s, start_r, speed, frozenset(vtype_ids(files)),
-                        (warning,) if warning else ())
+                        (warning,) if warning else (), parse_options(scenario))
 
 
 @dataclass(frozen=True)
@@ -151,7 +154,7 @@ class SumoTrafficWorld(SumoWorld):
 
     default_config = "sumo_nets/grid/grid.sumocfg"
 
-    def __init__(self, scenario: Scenario):  # not SumoWorld's: its checks drive the ego along x
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):  # not SumoWorld's: its checks drive along x
         self.scenario = scenario
         self.setup = prepare_traffic(scenario, self.default_config)
         for warning in self.setup.warnings:
@@ -162,6 +165,7 @@ class SumoTrafficWorld(SumoWorld):
         self.t = 0.0
         self._started = False
         self._curvatures: dict = {}  # lane id -> curvature profile (sumo_route.lane_curvature)
+        self._init_run(run)
 
     @classmethod
     def check(cls, scenario: Scenario) -> list[str]:

@@ -17,9 +17,13 @@ of the highway backend), so that a contact SUMO misses (vehicles in other lanes,
 two steps) is still counted.  The first contact latches ``collision`` and the ego's speed then
 (``contact_speed``); from then on the ego stops.
 
-Frames: SUMO x is the road's x; SUMO y is the road's y plus ``lane_offset`` (the ego lane's centre
-in the network, read from the net).  SUMO positions are of the front bumper and its angle is
-degrees clockwise from north: angle = 90 - degrees(heading).
+Frames (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`): on a route whose ego lane runs along
+SUMO's +x at one y (the shipped networks), SUMO x is the road's x and SUMO y is the road's y plus
+``lane_offset`` (the ego lane's centre in the network, read from the net); on any other route the
+road frame is the route's lane frame (x the arc length along its centre line from its start, y to
+its left, headings relative to the centre line's; the ego and the occluders are imposed with
+``keepRoute=3``, on their route).  SUMO positions are of the front bumper and its angle is degrees
+clockwise from north: angle = 90 - degrees(SUMO heading).
 
 Files: the configuration's own net, route and additional files, and the ego's route from the
 scenario (``ego.route`` / ``ego.edges``, checked against the net by
@@ -107,6 +111,7 @@ class SumoWorld(ABC):
         self.config, self.net_file, self.net = self.setup.files.config, self.setup.files.net, self.setup.net
         self.route = self.setup.route
         self.lane_offset = self.route.lane_offset
+        self.road = self.route.frame  # road frame <-> SUMO's
         self.half_width = scenario.world.lane_width / 2.0
         self.t = 0.0
         self._started = False
@@ -235,19 +240,16 @@ class SumoWorld(ABC):
         self._last_pose, self._last_bodies = self._pose(), self.road_user_bodies()
         return self._observe()
 
-    def _to_sumo(self, x: float, y: float) -> tuple[float, float]:
-        return x, y + self.lane_offset
-
     def _place(self) -> None:
         """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
-        tr = self.traci
+        tr, keep = self.traci, self.road.keep_route
         x, y, heading, speed = self._pose()
-        fx, fy = self._to_sumo(x + EGO_LENGTH / 2.0 * math.cos(heading), y + EGO_LENGTH / 2.0 * math.sin(heading))
-        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0 - math.degrees(heading), keepRoute=2)
+        fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
+        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
         tr.vehicle.setSpeed(EGO, max(speed, 0.0))
         for vid, o in self._occluders:
-            fx, fy = self._to_sumo(o.x + o.length / 2.0 * math.cos(o.heading), o.y + o.length / 2.0 * math.sin(o.heading))
-            tr.vehicle.moveToXY(vid, "", 0, fx, fy, 90.0 - math.degrees(o.heading), keepRoute=2)
+            fx, fy, angle = self.road.front(o.x, o.y, o.heading, o.length)
+            tr.vehicle.moveToXY(vid, "", 0, fx, fy, angle, keepRoute=keep)
             tr.vehicle.setSpeed(vid, 0.0)
 
     def step(self, action: Action) -> Observation:
@@ -299,9 +301,8 @@ class SumoWorld(ABC):
                     min_size: float = 0.0) -> np.ndarray:
         """A road-frame (1, 5) body box from SUMO's front position [m], angle [deg clockwise from
         north] and size [m] (vehicles and persons alike: SUMO places both by their front)."""
-        heading = math.radians(90.0 - angle)
-        cx, cy = front[0] - length / 2.0 * math.cos(heading), front[1] - length / 2.0 * math.sin(heading)
-        return geometry.body_box(cx, cy - self.lane_offset, length, width, heading, min_size)
+        cx, cy, heading = self.road.centre(front, angle, length)
+        return geometry.body_box(cx, cy, length, width, heading, min_size)
 
     def person_body(self, pid: str) -> np.ndarray:
         """A SUMO person's body as a road-frame (1, 5) box, each side >= MIN_BODY_SIZE."""
@@ -313,7 +314,7 @@ class SumoWorld(ABC):
         """Bodies of SUMO's persons and vehicles (not the ego) near it, as road-frame (1, 5) boxes."""
         tr = self.traci
         x, y, _, _ = self._pose()
-        ex, ey = self._to_sumo(x, y)
+        ex, ey, _ = self.road.to_sumo(x, y)
         near = lambda p: math.hypot(p[0] - ex, p[1] - ey) <= CONTACT_RADIUS  # noqa: E731
         out: dict[str, np.ndarray] = {}
         for pid in tr.person.getIDList():
@@ -435,7 +436,7 @@ class SumoOcclusionWorld(SumoWorld):
         for k, pid in self.peds.items():
             if pid in alive:
                 px, py = tr.person.getPosition(pid)
-                self._ped_last[k] = np.array([px, py - self.lane_offset])
+                self._ped_last[k] = np.array(self.road.from_sumo(px, py)[:2])
                 self._ped_body[k] = self.person_body(pid)
         return dict(self._ped_last)
 

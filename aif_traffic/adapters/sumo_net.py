@@ -9,10 +9,13 @@ ego lane (the leftmost lane of each edge) must let passenger cars drive and be
 worlds run the same checks; each failure is a one-line :class:`ScenarioError` naming the file and
 the key, and a route too short for the scenario's duration is a warning.
 
-The occlusion and time-sharing worlds drive the ego along SUMO's x axis (the road frame is SUMO's
-frame shifted by the ego lane's y), so until their route's lane frame comes (a later deliverable of
-issue 14) the ego lane must run along +x at one y on every edge of the route, and pedestrian sites
-need an edge along +x with its reverse edge to cross.  The traffic model's world
+The occlusion and time-sharing worlds drive a route whose ego lane runs along +x at one y on every
+edge along SUMO's x axis (the road frame is SUMO's frame shifted by the ego lane's y, as the
+shipped networks have it), and any other route in its lane frame (:class:`RoadFrame`: x the arc
+length along the route's centre line from its start, y to its left; the lanes from
+:func:`~aif_traffic.adapters.sumo_route.build_route`, junction internal lanes included).
+Pedestrian sites still need a route along +x and an edge along +x with its reverse edge for the
+person to cross.  The traffic model's world
 (:mod:`aif_traffic.adapters.sumo_traffic`) drives any route in its lane frame and reuses the
 route checks here (:func:`route_ids`, :func:`route_edges`).
 """
@@ -20,6 +23,7 @@ route checks here (:func:`route_ids`, :func:`route_edges`).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -27,6 +31,8 @@ from typing import Any
 import numpy as np
 
 from aif_traffic.adapters.sumo_options import ParsedOption, parse_options
+from aif_traffic.adapters.sumo_route import build_route, passenger_connections, passenger_lanes
+from aif_traffic.route import RouteFrame
 from aif_traffic.resources import DATA
 from aif_traffic.scenario import EGO_LENGTH, Scenario, ScenarioError, check_scenario
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, routes_in, vtype_ids
@@ -34,8 +40,60 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, ro
 ROOT = Path(__file__).resolve().parent.parent.parent
 DEFAULT_ROUTE = "east"  # the ego's route when the scenario names none (the shipped networks)
 ALONG_X_TOLERANCE = 0.01  # [m] how far an ego lane's shape may stray from its y and still run along x
-LATER = ("model = \"traffic\" drives any route in its lane frame; for the occlusion and time-sharing models that frame "
-         "is a later deliverable of issue 14")
+LATER = "their persons cross an edge along +x and its reverse; sites elsewhere are a later step of issue 14"
+
+
+@dataclass(frozen=True)
+class RoadFrame:
+    """The road frame of the occlusion and time-sharing worlds on SUMO (x along the ego's route, y
+    to its left) and SUMO's frame.
+
+    route None (a route whose ego lane runs along SUMO's +x at one y): road x = SUMO x, road y =
+    SUMO y - ``lane_offset``, headings alike, computed exactly as before the route frame came (the
+    shipped networks' CSVs are unchanged).  Otherwise the route's lane frame (:class:`RouteFrame`
+    from sumolib's lane shapes and junction internal lanes): road x = s, the arc length along the
+    route's centre line from its start [m], road y = r to its left [m], headings relative to the
+    centre line's."""
+
+    lane_offset: float = 0.0
+    route: RouteFrame | None = None
+
+    @property
+    def keep_route(self) -> int:
+        """moveToXY's keepRoute: 2 (the exact position) along x; 3 (on the vehicle's own route, at
+        the exact position) in a route frame, where the nearest lane may be another road's."""
+        return 2 if self.route is None else 3
+
+    def to_sumo(self, x: float, y: float, heading: float = 0.0) -> tuple[float, float, float]:
+        """SUMO x, y [m] and heading [rad, counter-clockwise from east] of a road-frame pose."""
+        if self.route is None:
+            return x, y + self.lane_offset, heading
+        sx, sy, h = self.route.to_world(x, y)
+        return float(sx), float(sy), heading + float(h)
+
+    def from_sumo(self, x: float, y: float, heading: float = 0.0) -> tuple[float, float, float]:
+        """The road-frame pose of a SUMO x, y [m] and heading [rad]."""
+        if self.route is None:
+            return x, y - self.lane_offset, heading
+        s, r = self.route.to_frame(x, y)
+        return s, r, heading - float(self.route.pose(s)[2])
+
+    def front(self, x: float, y: float, heading: float, length: float) -> tuple[float, float, float]:
+        """SUMO x, y of the front of a body whose centre is at road-frame (x, y) with ``heading``
+        [rad] and ``length`` [m] (SUMO places vehicles by their front), and its SUMO angle [deg
+        clockwise from north]."""
+        if self.route is None:
+            fx, fy, _ = self.to_sumo(x + length / 2.0 * math.cos(heading), y + length / 2.0 * math.sin(heading))
+            return fx, fy, 90.0 - math.degrees(heading)
+        cx, cy, h = self.to_sumo(x, y, heading)
+        return cx + length / 2.0 * math.cos(h), cy + length / 2.0 * math.sin(h), 90.0 - math.degrees(h)
+
+    def centre(self, front: tuple[float, float], angle: float, length: float) -> tuple[float, float, float]:
+        """The road-frame centre x, y [m] and heading [rad] of a SUMO body from its front [m] and
+        SUMO angle [deg clockwise from north]."""
+        heading = math.radians(90.0 - angle)
+        cx, cy = front[0] - length / 2.0 * math.cos(heading), front[1] - length / 2.0 * math.sin(heading)
+        return self.from_sumo(cx, cy, heading)
 
 
 @dataclass(frozen=True)
@@ -44,8 +102,9 @@ class EgoRoute:
 
     edges: edge ids in driving order; key: the scenario key it came from (``ego.edges`` or
     ``ego.route``); lane: the ego lane of the first edge; lane_offset: SUMO y of the ego lane's
-    centre [m]; x_range: SUMO x of the ego lane's start on the first edge and end on the last [m];
-    start_x: the ego's centre at the start, road frame [m]; start_speed [m/s].
+    centre [m] (along x; 0 in a route frame); x_range: road x of the ego lane's start on the first
+    edge and end on the last [m]; start_x: the ego's centre at the start, road frame [m];
+    start_speed [m/s]; frame: the road frame (:class:`RoadFrame`).
     """
 
     edges: tuple[str, ...]
@@ -55,6 +114,7 @@ class EgoRoute:
     x_range: tuple[float, float]
     start_x: float
     start_speed: float
+    frame: RoadFrame = RoadFrame()
 
 
 @dataclass(frozen=True)
@@ -146,19 +206,30 @@ def _ego_lane_y(lane) -> float | None:
     return float(np.mean(ys)) if along else None
 
 
+def _along_x(edges: list) -> tuple[float | None, Any]:
+    """(SUMO y of the ego lane, None) when the ego lane (each edge's leftmost lane) runs along +x at
+    one y on every edge, else (None, the first lane that does not)."""
+    lanes = [e.getLanes()[-1] for e in edges]
+    offset = _ego_lane_y(lanes[0])
+    for lane in lanes:
+        y = _ego_lane_y(lane)
+        if y is None or offset is None or abs(y - offset) > ALONG_X_TOLERANCE:
+            return None, lane
+    return offset, None
+
+
 def _check_ego_lanes(scenario: Scenario, files: SumoFiles, edges: list, key: str) -> float:
     """SUMO y of the ego lane (each edge's leftmost lane), which passenger cars may use, runs along
     +x at one y on every edge and is world.lane_width wide on the first."""
     lanes = [e.getLanes()[-1] for e in edges]
     first = lanes[0]
-    offset = _ego_lane_y(first)
+    offset, off_x = _along_x(edges)
+    if off_x is not None:
+        (x0, y0), (x1, y1) = off_x.getShape()[0], off_x.getShape()[-1]
+        raise ScenarioError(scenario.source, key, "a route whose ego lane (each edge's leftmost) runs along "
+                            f"SUMO's +x axis at one y for a scenario with pedestrian sites ({LATER})",
+                            found=f"lane {off_x.getID()} from ({x0:g}, {y0:g}) to ({x1:g}, {y1:g})")
     for lane in lanes:
-        y = _ego_lane_y(lane)
-        if y is None or offset is None or abs(y - offset) > ALONG_X_TOLERANCE:
-            (x0, y0), (x1, y1) = lane.getShape()[0], lane.getShape()[-1]
-            raise ScenarioError(scenario.source, key, "a route whose ego lane (each edge's leftmost) runs along "
-                                f"SUMO's +x axis at one y, as the occlusion and time-sharing worlds drive along x "
-                                f"({LATER})", found=f"lane {lane.getID()} from ({x0:g}, {y0:g}) to ({x1:g}, {y1:g})")
         if not lane.allows("passenger"):
             raise ScenarioError(scenario.source, key, "a route whose ego lane (each edge's leftmost) passenger "
                                 "cars may use", found=f"lane {lane.getID()} closed to them")
@@ -185,16 +256,50 @@ def _start_x(scenario: Scenario, first_lane, x_range: tuple[float, float], key: 
     return x0 + ego.depart_pos * (x1 - x0) / length - EGO_LENGTH / 2.0  # lane positions scale with its shape
 
 
+def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: list, key: str, where) -> EgoRoute:
+    """The ego's route in its lane frame (a route not along SUMO's x): the edges connect for
+    passenger cars, the first lane of the frame is world.lane_width wide, and the ego starts on it."""
+    for i, edge in enumerate(edges):
+        if not passenger_lanes(edge):
+            raise ScenarioError(*where(i), "edges with a lane passenger cars may use", edge.getID())
+        if i and not passenger_connections(edges[i - 1], edge):
+            raise ScenarioError(*where(i), f"an edge the network connects from {edges[i - 1].getID()!r} for "
+                                "passenger cars", edge.getID())
+    framed = read_net(files.net, internal=True)
+    route = build_route(framed, ids)
+    first = route.pieces[0]
+    width = float(framed.getLane(first.lane).getWidth())
+    if abs(width - scenario.world.lane_width) > 1e-6:
+        raise ScenarioError(scenario.source, "world.lane_width", f"the width of the ego lane {first.lane} in "
+                            f"{files.net.name} of {files.config.name} ({width:g} m)", scenario.world.lane_width)
+    x_range = (0.0, float(route.end))
+    ego = scenario.ego
+    if ego.depart_pos is None:
+        if not x_range[0] <= ego.x <= x_range[1]:
+            raise ScenarioError(scenario.source, "ego.x", f"a start on the ego's route ({key}: its lane frame's s "
+                                f"from 0 to {x_range[1]:g} m)", ego.x)
+        start_x = ego.x
+    elif ego.depart_pos > first.length:
+        raise ScenarioError(scenario.source, "ego.depart_pos", f"a position on the first edge of the ego's route "
+                            f"(0 to {first.length:g} m)", ego.depart_pos)
+    else:
+        start_x = first.frame_s(ego.depart_pos) - EGO_LENGTH / 2.0
+    speed = ego.speed if ego.depart_speed is None else ego.depart_speed
+    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame))
+
+
 def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
     """The ego's route (see the module's docstring), checked against ``net``."""
     ids, key, where = route_ids(scenario, files)
     edges = route_edges(net, ids, where)
+    if _along_x(edges)[0] is None and not scenario.world.pedestrian_sites:
+        return _framed_route(scenario, files, ids, edges, key, where)
     offset = _check_ego_lanes(scenario, files, edges, key)
     first, last = edges[0].getLanes()[-1], edges[-1].getLanes()[-1]
     x_range = (first.getShape()[0][0], last.getShape()[-1][0])
     start_x = _start_x(scenario, first, x_range, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
-    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed)
+    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed, RoadFrame(offset))
 
 
 def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...]:

@@ -40,7 +40,7 @@ import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
-from aif_traffic.adapters.sumo_net import find_config, read_net, route_edges, route_ids
+from aif_traffic.adapters.sumo_net import RoadFrame, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
                                              passenger_connections, passenger_lanes)
@@ -162,6 +162,7 @@ class SumoTrafficWorld(SumoWorld):
         self.config, self.net_file, self.net = self.setup.files.config, self.setup.files.net, self.setup.net
         self.route = self.setup.route
         self.lane_offset = 0.0  # the road frame is SUMO's
+        self.road = RoadFrame(0.0)
         self.t = 0.0
         self._started = False
         self._curvatures: dict = {}  # lane id -> curvature profile (sumo_route.lane_curvature)

@@ -2,15 +2,19 @@
 from the scenario (ego.route / ego.edges, depart_pos, depart_speed), vehicle types added by the
 package, and one-line errors from `validate` and `run` alike for what the net cannot do."""
 
+import json
+import math
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from aif_traffic.adapters import check_world, make_world
 from aif_traffic.cli import main
+from aif_traffic.models import make_agent
 from aif_traffic.resources import SCENARIOS, SUMO_NETS
 from aif_traffic.runner import run_scenario
 from aif_traffic.scenario import EGO_LENGTH, load_scenario
@@ -123,6 +127,61 @@ def test_depart_pos_and_depart_speed_place_the_ego():
     assert traj.column("speed")[0] == 5.0
 
 
+def _polyline_distance(shape, p: np.ndarray) -> float:
+    """[m] from point p to a polyline (its segments)."""
+    pts = np.asarray(shape, dtype=float)
+    a, d = pts[:-1], np.diff(pts, axis=0)
+    t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-12), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(p - (a + t[:, None] * d), axis=1)))
+
+
+def _sumo_lane_distance(lanes: list, world) -> tuple[float, str]:
+    """[m] from the ego's centre in SUMO (its front less half its length along SUMO's angle) to the
+    nearest centre line of ``lanes`` (sumolib lanes), and that lane's id."""
+    x, y = world.traci.vehicle.getPosition("ego")
+    h = math.radians(90.0 - world.traci.vehicle.getAngle("ego"))
+    centre = np.array([x - EGO_LENGTH / 2.0 * math.cos(h), y - EGO_LENGTH / 2.0 * math.sin(h)])
+    dist, lane = min((_polyline_distance(lane.getShape(), centre), lane.getID()) for lane in lanes)
+    return dist, lane
+
+
+@pytest.mark.parametrize("net,edges", [("diagonal", ["a", "b"]), ("grid", ["A0B0", "B0B1", "B1C1"])],
+                         ids=["diagonal", "grid_left_then_right"])
+def test_the_time_sharing_ego_drives_a_route_off_the_x_axis_in_its_lane_frame(worlds, net, edges):
+    """On a diagonal road and through a left and a right turn at a netgenerate grid's junctions the
+    ego follows its route's lane frame: its distance in SUMO from the nearest lane centre is the
+    CSV's |y| (to 5 cm: in a junction's turn the frame's headings are interpolated between the
+    straight segments SUMO draws it with), at most 0.5 m; it reaches the route's last edge and
+    never leaves its lane."""
+    import sumolib
+
+    sets = _sets(worlds[net], 'world.backend="sumo"', "world.lane_width=3.0", f"ego.edges={json.dumps(edges)}",
+                 "ego.x=10.0", "duration=24.0")
+    scenario = load_scenario(TIMESHARING, sets)
+    world = make_world(scenario)
+    sumo_net = sumolib.net.readNet(str(world.net_file), withInternal=True)
+    lanes = [lane for e in sumo_net.getEdges(withInternal=True) for lane in e.getLanes()
+             if lane.allows("passenger") and len(lane.getShape()) > 1 and lane.getLength() > 0.1]
+    agent = make_agent(scenario, 0)
+    obs = world.reset(0)
+    agent.reset(obs)
+    seen = set()
+    try:
+        for _ in range(scenario.steps):
+            action, _ = agent.act(obs)
+            obs = world.step(action)
+            truth = world.ground_truth()
+            dist, lane = _sumo_lane_distance(lanes, world)
+            seen.add(lane)
+            assert dist == pytest.approx(abs(truth.y), abs=0.05), (world.t, lane)
+            assert dist <= 0.5, (world.t, lane)  # issue 14: within 0.5 m of its lane's centre
+            assert not truth.lane_exit and not truth.collision
+    finally:
+        world.close()
+    assert edges[-1] + "_0" in seen  # to the route's last edge
+    assert any(lane.startswith(":") for lane in seen) == (net == "grid")  # through the grid's junctions' turns
+
+
 def test_a_netgenerate_grid_row_runs_with_the_time_sharing_model(worlds):
     sets = _sets(worlds["grid"], 'world.backend="sumo"', "world.lane_width=3.0", 'ego.edges=["A0B0", "B0C0", "C0D0"]',
                  "ego.x=10.0", "duration=4.0")
@@ -151,10 +210,14 @@ BAD = [
     ("depart_pos_off_the_edge", PEDESTRIAN, lambda w: ["ego.depart_pos=500.0"], ["ego.depart_pos", "137.5"]),
     ("start_off_the_route", PEDESTRIAN, lambda w: ["ego.x=-150.0"], ["ego.x", "-100 to 400"]),
     ("depart_pos_onto_the_site", PEDESTRIAN, lambda w: ["ego.depart_pos=137.0"], ["world.pedestrian_sites[0].x"]),
-    ("diagonal_net", TIMESHARING, lambda w: _sets(w["diagonal"], 'world.backend="sumo"', 'ego.edges=["a", "b"]'),
-     ["timesharing_baseline.toml", "ego.edges", "+x axis", "issue 14"]),
-    ("turn_on_a_grid", TIMESHARING, lambda w: _sets(w["grid"], 'world.backend="sumo"', 'ego.edges=["A0B0", "B0B1"]'),
-     ["ego.edges", "lane B0B1_0", "issue 14"]),
+    ("sites_on_a_diagonal_net", PEDESTRIAN, lambda w: _sets(w["diagonal"], 'ego.edges=["a", "b"]'),
+     ["occlusion_pedestrian_sumo.toml", "ego.edges", "+x axis", "pedestrian sites", "issue 14"]),
+    ("route_frame_lane_width", TIMESHARING, lambda w: _sets(w["grid"], 'world.backend="sumo"', "world.lane_width=3.5",
+                                                             'ego.edges=["A0B0", "B0B1"]'),
+     ["timesharing_baseline.toml", "world.lane_width", "A0B0_0", "(3 m)"]),
+    ("start_off_the_route_frame", TIMESHARING, lambda w: _sets(w["grid"], 'world.backend="sumo"',
+                                                                'ego.edges=["A0B0", "B0B1"]', "ego.x=500.0"),
+     ["ego.x", "lane frame's s from 0 to"]),
     ("crossing_without_a_reverse_edge", PEDESTRIAN, lambda w: _sets(w["one_way"], 'ego.edges=["e"]'),
      ["world.pedestrian_sites[0]", "reverse edge", "issue 14"]),
 ]

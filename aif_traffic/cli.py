@@ -100,7 +100,7 @@ def _sumo_run(scenario, backend: str, csv: Path, args):
     from aif_traffic.adapters import check_run
     from aif_traffic.adapters.sumo_options import SumoRun
 
-    run = SumoRun.beside(csv, fcd=args.fcd, gui=getattr(args, "gui", False))
+    run = SumoRun.beside(csv, fcd=args.fcd, gui=args.gui)
     check_run(scenario, backend, run)
     return run
 

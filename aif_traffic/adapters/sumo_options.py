@@ -126,7 +126,8 @@ class SumoRun:
 
     def output(self, name: str) -> Path:
         """``<folder>/<sub-folders of name>/<stem>.<file name>`` of a relative output ``name``."""
-        assert self.folder is not None
+        if self.folder is None:
+            raise ValueError("a SumoRun without a folder has no outputs")
         rel = PurePosixPath(name)
         return self.folder.joinpath(*rel.parent.parts, f"{self.stem}.{rel.name}")
 

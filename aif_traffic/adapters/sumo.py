@@ -17,9 +17,13 @@ of the highway backend), so that a contact SUMO misses (vehicles in other lanes,
 two steps) is still counted.  The first contact latches ``collision`` and the ego's speed then
 (``contact_speed``); from then on the ego stops.
 
-Frames: SUMO x is the road's x; SUMO y is the road's y plus ``lane_offset`` (the ego lane's centre
-in the network, read from the net).  SUMO positions are of the front bumper and its angle is
-degrees clockwise from north: angle = 90 - degrees(heading).
+Frames (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`): on a route whose ego lane runs along
+SUMO's +x at one y (the shipped networks), SUMO x is the road's x and SUMO y is the road's y plus
+``lane_offset`` (the ego lane's centre in the network, read from the net); on any other route the
+road frame is the route's lane frame (x the arc length along its centre line from its start, y to
+its left, headings relative to the centre line's; the ego and the occluders are imposed with
+``keepRoute=3``, on their route).  SUMO positions are of the front bumper and its angle is degrees
+clockwise from north: angle = 90 - degrees(SUMO heading).
 
 Files: the configuration's own net, route and additional files, and the ego's route from the
 scenario (``ego.route`` / ``ego.edges``, checked against the net by
@@ -27,20 +31,31 @@ scenario (``ego.route`` / ``ego.edges``, checked against the net by
 vehicle types the worlds use (:data:`PROJECT_TYPES`: ``ego``, ``parked`` for the occluders,
 ``walker`` for the pedestrians) are added when SUMO starts, unless the configuration's files define
 a type of that id: then theirs is used as it is.
+
+Run: a :class:`~aif_traffic.adapters.sumo_options.SumoRun` gives a world its run's folder (the
+files of ``world.sumo_options`` and of ``--fcd`` are written there, beside the CSV), SUMO's message
+log (:mod:`aif_traffic.adapters.sumo_messages`: SUMO's warnings in Python's log) and its
+connection: libsumo in this process, or traci to a ``sumo`` or ``sumo-gui`` process (``--gui``);
+the world is the same either way.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import contextlib
+import io
 import logging
 import math
+import subprocess
 from abc import ABC, abstractmethod
 
 import numpy as np
 
 from aif_traffic import geometry
+from aif_traffic.adapters.sumo_messages import SumoMessages
 from aif_traffic.adapters.sumo_net import SumoSetup, prepare
 from aif_traffic.adapters.sumo_users import SumoRoadUsers, SumoUser
+from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
 from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
@@ -61,6 +76,21 @@ PROJECT_TYPES = {
 log = logging.getLogger(__name__)
 
 
+def _start_process(traci, cmd: list[str]) -> None:
+    """Start a SUMO process and connect traci to it on a free port (a process that fails is not
+    started again), its stdout and traci's own prints ("Retrying in 1 seconds") kept off ours
+    (logged at DEBUG); SUMO's warnings come through the message log."""
+    from sumolib.miscutils import getFreeSocketPort
+
+    said = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(said):
+            traci.start(cmd, port=getFreeSocketPort(), stdout=subprocess.DEVNULL)
+    finally:
+        if said.getvalue().strip():
+            log.debug("traci: %s", " ".join(said.getvalue().split()))
+
+
 class SumoBusyError(RuntimeError):
     """libsumo runs one simulation per process: a second concurrent start is refused."""
 
@@ -76,7 +106,7 @@ class SumoWorld(ABC):
 
     default_config = "sumo_nets/occlusion/occlusion.sumocfg"
 
-    def __init__(self, scenario: Scenario):
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):
         self.scenario = scenario
         self.setup: SumoSetup = prepare(scenario, self.default_config)
         for warning in self.setup.warnings:
@@ -84,9 +114,19 @@ class SumoWorld(ABC):
         self.config, self.net_file, self.net = self.setup.files.config, self.setup.files.net, self.setup.net
         self.route = self.setup.route
         self.lane_offset = self.route.lane_offset
+        self.road = self.route.frame  # road frame <-> SUMO's
         self.half_width = scenario.world.lane_width / 2.0
         self.t = 0.0
         self._started = False
+        self._init_run(run)
+
+    def _init_run(self, run: SumoRun | None) -> None:
+        """Where SUMO writes and through what (:class:`SumoRun`; none: libsumo, no outputs), and
+        the scenario's checked ``world.sumo_options`` as SUMO's arguments for it."""
+        self.run = SumoRun() if run is None else run
+        check_display(self.run)
+        self.sumo_arguments = option_arguments(self.scenario, self.setup.options, self.run)
+        self._messages: SumoMessages | None = None
 
     @classmethod
     def check(cls, scenario: Scenario) -> list[str]:
@@ -139,24 +179,46 @@ class SumoWorld(ABC):
 
     # -- life cycle -----------------------------------------------------------------------------
     def _start(self, seed: int):
-        """Start libsumo on the configuration (seeded by ``seed``; one simulation per process) and
-        return its module."""
-        import libsumo as traci
-
+        """Start SUMO on the configuration (seeded by ``seed``; one simulation per process) through
+        the run's connection -- libsumo in this process, or traci to a ``sumo`` or ``sumo-gui``
+        process (:class:`SumoRun`) -- and return its module (the same API either way)."""
         if SumoWorld._running is not None and SumoWorld._running is not self:
             raise SumoBusyError("libsumo already runs a simulation in this process; close that world first "
                                 "(batches run one process per run)")
         if self._started:
-            traci.close()
+            self._close_simulation()
+        if self.run.connection == "traci":
+            import traci
+        else:
+            import libsumo as traci
+        self._messages = SumoMessages(self.run.folder, self.run.stem)
+        binary = sumo_binary(self.run.binary) if self.run.connection == "traci" else "sumo"
+        gui = ["--start", "true", "--quit-on-end", "true"] if self.run.gui else []
+        cmd = [binary, "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
+               "--collision.check-junctions", "true", "--collision.mingap-factor", "0", "--seed", str(seed),
+               "--no-step-log", "true", *self._messages.arguments(), "--begin", "0", *gui, *self.sumo_arguments]
         try:
-            traci.start(["sumo", "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
-                         "--collision.check-junctions", "true", "--collision.mingap-factor", "0",
-                         "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true", "--begin", "0"])
+            if self.run.connection == "traci":
+                _start_process(traci, cmd)
+            else:
+                traci.start(cmd)
         except Exception as err:  # noqa: BLE001 - libsumo raises TraCIException or FatalTraCIError
-            raise ScenarioError(str(self.config), "", f"a configuration SUMO can load ({err})") from None
+            self._messages.close()
+            what = "sumo-gui to start and connect" if self.run.gui else "a configuration SUMO can load"
+            raise ScenarioError(str(self.config), "", f"{what} ({' '.join(str(err).split())})") from None
         SumoWorld._running, self._started = self, True
         self.traci = traci
         return traci
+
+    def _close_simulation(self) -> None:
+        """Close the running simulation and log what SUMO warned of (:class:`SumoMessages`)."""
+        self._started = False
+        try:
+            self.traci.close()
+        finally:
+            if self._messages is not None:
+                self._messages.close()
+                self._messages = None
 
     def reset(self, seed: int) -> Observation:
         traci = self._start(seed)
@@ -181,19 +243,16 @@ class SumoWorld(ABC):
         self._last_pose, self._last_bodies = self._pose(), self.road_user_bodies()
         return self._observe()
 
-    def _to_sumo(self, x: float, y: float) -> tuple[float, float]:
-        return x, y + self.lane_offset
-
     def _place(self) -> None:
         """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
-        tr = self.traci
+        tr, keep = self.traci, self.road.keep_route
         x, y, heading, speed = self._pose()
-        fx, fy = self._to_sumo(x + EGO_LENGTH / 2.0 * math.cos(heading), y + EGO_LENGTH / 2.0 * math.sin(heading))
-        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0 - math.degrees(heading), keepRoute=2)
+        fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
+        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
         tr.vehicle.setSpeed(EGO, max(speed, 0.0))
         for vid, o in self._occluders:
-            fx, fy = self._to_sumo(o.x + o.length / 2.0 * math.cos(o.heading), o.y + o.length / 2.0 * math.sin(o.heading))
-            tr.vehicle.moveToXY(vid, "", 0, fx, fy, 90.0 - math.degrees(o.heading), keepRoute=2)
+            fx, fy, angle = self.road.front(o.x, o.y, o.heading, o.length)
+            tr.vehicle.moveToXY(vid, "", 0, fx, fy, angle, keepRoute=keep)
             tr.vehicle.setSpeed(vid, 0.0)
 
     def step(self, action: Action) -> Observation:
@@ -245,9 +304,8 @@ class SumoWorld(ABC):
                     min_size: float = 0.0) -> np.ndarray:
         """A road-frame (1, 5) body box from SUMO's front position [m], angle [deg clockwise from
         north] and size [m] (vehicles and persons alike: SUMO places both by their front)."""
-        heading = math.radians(90.0 - angle)
-        cx, cy = front[0] - length / 2.0 * math.cos(heading), front[1] - length / 2.0 * math.sin(heading)
-        return geometry.body_box(cx, cy - self.lane_offset, length, width, heading, min_size)
+        cx, cy, heading = self.road.centre(front, angle, length)
+        return geometry.body_box(cx, cy, length, width, heading, min_size)
 
     def person_body(self, pid: str) -> np.ndarray:
         """A SUMO person's body as a road-frame (1, 5) box, each side >= MIN_BODY_SIZE."""
@@ -259,7 +317,7 @@ class SumoWorld(ABC):
         """Bodies of SUMO's persons and vehicles (not the ego) near it, as road-frame (1, 5) boxes."""
         tr = self.traci
         x, y, _, _ = self._pose()
-        ex, ey = self._to_sumo(x, y)
+        ex, ey, _ = self.road.to_sumo(x, y)
         near = lambda p: math.hypot(p[0] - ex, p[1] - ey) <= CONTACT_RADIUS  # noqa: E731
         out: dict[str, np.ndarray] = {}
         for pid in tr.person.getIDList():
@@ -316,8 +374,7 @@ class SumoWorld(ABC):
 
     def close(self) -> None:
         if self._started:
-            self.traci.close()
-            self._started = False
+            self._close_simulation()
         if SumoWorld._running is self:
             SumoWorld._running = None
 
@@ -331,8 +388,8 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
 
     default_config = "sumo_nets/occlusion/occlusion.sumocfg"
 
-    def __init__(self, scenario: Scenario):
-        super().__init__(scenario)
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):
+        super().__init__(scenario, run)
         if scenario.world.pedestrian_sites_from_crossings:  # the driver's sites: the net's crossings on the route
             self.scenario = dataclasses.replace(scenario, world=dataclasses.replace(
                 scenario.world, pedestrian_sites=list(self.setup.sites)))
@@ -415,7 +472,7 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         for k, pid in self.peds.items():
             if pid in alive:
                 px, py = tr.person.getPosition(pid)
-                self._ped_last[k] = np.array([px, py - self.lane_offset])
+                self._ped_last[k] = np.array(self.road.from_sumo(px, py)[:2])
                 self._ped_body[k] = self.person_body(pid)
         return dict(self._ped_last)
 

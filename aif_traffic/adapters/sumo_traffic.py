@@ -42,7 +42,8 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
-from aif_traffic.adapters.sumo_net import find_config, read_net, route_edges, route_ids
+from aif_traffic.adapters.sumo_net import RoadFrame, find_config, read_net, route_edges, route_ids
+from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
                                              passenger_connections, passenger_lanes)
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
@@ -68,7 +69,8 @@ class TrafficSetup:
     route: the ego's route as a lane frame; start_s, start_r: the ego's centre at the start in that
     frame [m]; start_speed [m/s]; key: the scenario key the route came from; types: the vehicle
     types the files define; warnings: one line each; walls: (W, 4) the edges of the additional
-    files' building polygons [x0, y0, x1, y1] [m] (:mod:`aif_traffic.adapters.sumo_buildings`)."""
+    files' building polygons [x0, y0, x1, y1] [m] (:mod:`aif_traffic.adapters.sumo_buildings`);
+    options: the scenario's checked ``world.sumo_options``."""
 
     files: SumoFiles
     net: Any
@@ -80,6 +82,7 @@ class TrafficSetup:
     types: frozenset[str]
     warnings: tuple[str, ...] = ()
     walls: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    options: tuple[ParsedOption, ...] = ()  # world.sumo_options, checked
 
 
 def _check_passenger_route(edges: list, where) -> None:
@@ -127,7 +130,7 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
     return TrafficSetup(files, net, route, key, start_s, start_r, speed, frozenset(vtype_ids(files)),
-                        (warning,) if warning else (), building_walls(files))
+                        (warning,) if warning else (), walls=building_walls(files), options=parse_options(scenario))
 
 
 class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
@@ -135,7 +138,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
 
     default_config = "sumo_nets/grid/grid.sumocfg"
 
-    def __init__(self, scenario: Scenario):  # not SumoWorld's: its checks drive the ego along x
+    def __init__(self, scenario: Scenario, run: SumoRun | None = None):  # not SumoWorld's: its checks drive along x
         self.scenario = scenario
         self.setup = prepare_traffic(scenario, self.default_config)
         for warning in self.setup.warnings:
@@ -143,9 +146,11 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         self.config, self.net_file, self.net = self.setup.files.config, self.setup.files.net, self.setup.net
         self.route = self.setup.route
         self.lane_offset = 0.0  # the road frame is SUMO's
+        self.road = RoadFrame(0.0)
         self.t = 0.0
         self._started = False
         self._curvatures: dict = {}  # lane id -> curvature profile (sumo_route.lane_curvature)
+        self._init_run(run)
 
     @classmethod
     def check(cls, scenario: Scenario) -> list[str]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from aif_traffic.route import FramePose, RouteFrame
+from aif_traffic.route import Approach, FramePose, RouteFrame
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,8 @@ class Observation:
     frame_pose: FramePose | None = None  # the ego in that frame (lanes' centre offsets are then r values)
     conflict_zones: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (Z, 2) [s_in, s_out] [m] of the route where other roads' lanes cross or merge
     stop_lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (K, 2) [s [m] along the route, state: 1 red, 0.5 amber, 0 green] of the stop lines ahead (SUMO: traffic lights; the route's end, always 1)
+    approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream (traffic worlds with a route)
+    approach_visible: tuple[np.ndarray, ...] = ()  # per approach (n,) bool: its points in line of sight now
 
 
 NAN = float("nan")

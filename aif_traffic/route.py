@@ -123,3 +123,19 @@ class RouteFrame:
         k = int(np.argmin(np.linalg.norm(p - foot, axis=1)))
         r = (d[k, 0] * (p[1] - a[k, 1]) - d[k, 1] * (p[0] - a[k, 0])) / seg_len[k]
         return float(self.s[k] + t_clip[k] * seg_len[k]), float(r)
+
+
+@dataclass(frozen=True)
+class Approach:
+    """A lane of another road that crosses or merges into the route (a junction's other arm, a
+    roundabout's ring), traced upstream from where it first meets the route's centre line:
+    ``points`` (n, 2) [m] in the road frame from that meeting point (row 0) upstream, ``distance``
+    (n,) [m] along the lane from it, ``heading`` (n,) [rad] the direction of travel there (towards
+    the route), ``curvature`` (n,) [1/m] (+ left), and the lane's speed limit [m/s] (NaN where the
+    road gives none).  Where a car the driver cannot see could come from."""
+
+    points: np.ndarray
+    distance: np.ndarray
+    heading: np.ndarray
+    curvature: np.ndarray
+    speed_limit: float

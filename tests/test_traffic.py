@@ -198,3 +198,71 @@ def test_intersection_the_ego_waits_before_the_box_for_a_crossing_car_then_goes(
     assert waited
     assert obs.frame_pose.s > zone[1]  # and it went on once the car had passed
     world.close()
+
+
+def corner_scene(truck: bool, car_longitudinal: float | None = None, duration: float = 9.0):
+    """intersection-v0 with no traffic of its own: the ego's left turn (its planned route), a 12 m
+    truck standing in the south arm's outgoing lane at the corner, which hides the west arm's
+    incoming lane from the approaching ego, and optionally an IDM car of highway-env's on that
+    lane, going straight across."""
+    from highway_env.vehicle.behavior import IDMVehicle
+
+    raw = {"name": "corner", "model": "traffic", "duration": duration,
+           "world": {"env": "intersection-v0", "env_config": {"initial_vehicle_count": 0, "spawn_probability": 0.0},
+                     "lane_width": 4.0}}
+    scenario = scenario_from_dict(raw)
+    world = make_world(scenario)
+    reset = world.reset
+
+    def reset_with_scene(s):
+        reset(s)
+        road = world.base.road
+        vehicles = [world.ego]
+        if truck:
+            index = ("il0", "o0", 0)
+            lane = road.network.get_lane(index)
+            body = Vehicle(road, lane.position(6.0, 0.0), lane.heading_at(6.0), 0.0)
+            body.LENGTH, body.WIDTH = 12.0, 2.6
+            body.route, body.lane_index, body.lane = [index], index, lane  # (intersection-v0 clears cars without a route)
+            vehicles.append(body)
+        if car_longitudinal is not None:
+            car = IDMVehicle.make_on_lane(road, ("o1", "ir1", 0), longitudinal=car_longitudinal, speed=10.0)
+            car.plan_route_to("o3")
+            vehicles.append(car)
+        road.vehicles[:] = vehicles
+        return world._observe()
+
+    world.reset = reset_with_scene
+    return scenario, world
+
+
+def _through_the_corner(truck: bool, car_longitudinal: float | None = None, duration: float = 9.0):
+    """Drive the corner scene: the speed [m/s] at which the ego's body enters the junction, whether
+    it touched anything, its final s [m] and the junction's far end."""
+    scenario, world = corner_scene(truck, car_longitudinal, duration)
+    agent = make_agent(scenario, 0)
+    obs = world.reset(0)
+    agent.reset(obs)
+    zone = obs.conflict_zones[0]
+    entry = None
+    for _ in range(scenario.steps):
+        action, _ = agent.act(obs)
+        if entry is None and obs.frame_pose.s >= zone[0]:
+            entry = obs.speed
+        obs = world.step(action)
+    crashed, s = bool(world.ego.crashed), obs.frame_pose.s
+    world.close()
+    return entry, crashed, s, zone[1]
+
+
+def test_the_ego_slows_into_a_junction_whose_cross_street_a_truck_hides_and_yields_to_a_car_from_behind_it():
+    """The hidden-cross-traffic hypothesis (models.hidden_traffic): with the west arm hidden by a
+    truck at the corner the ego enters the junction at least 1 m/s slower than with it in sight;
+    a car that was behind the truck does not meet it; and with the arm empty it goes on."""
+    seen, crashed_seen, s_seen, end = _through_the_corner(truck=False)
+    hidden, crashed_hidden, s_hidden, _ = _through_the_corner(truck=True)
+    assert not crashed_seen and not crashed_hidden
+    assert hidden < seen - 1.0, (hidden, seen)
+    assert s_hidden > end and s_seen > end  # through the junction either way
+    _, crashed_car, s_car, _ = _through_the_corner(truck=True, car_longitudinal=45.0, duration=12.0)  # it waits for the car
+    assert not crashed_car and s_car > end

@@ -12,6 +12,10 @@ Conflict zones: the stretches of the route where its centre line comes within a 
 the centre line of another road's lane that crosses or merges into it (heading apart by more than
 ``CROSSING_ANGLE``) -- a junction's box, a roundabout's entry -- padded by half the ego's length.
 
+Approaches (:class:`route.Approach`): each lane of another road that crosses or merges into the
+route (one that leaves a node of the route diverges from it: not an approach), traced upstream from where it first meets the route through its predecessors, ``APPROACH`` m:
+where a car the driver cannot see could be coming from.
+
 Also here: the lanes beside the ego's route lane (the same road's other lanes, and the reverse
 road's where one exists) as lateral offsets in the frame, and the curvature of the lane a road user
 drives at its position -- both read from the lanes' geometry, as a driver reads the road.
@@ -25,10 +29,12 @@ import numpy as np
 from highway_env.road.lane import StraightLane
 
 from aif_traffic.adapters import frames
-from aif_traffic.route import RouteFrame
+from aif_traffic.route import Approach, RouteFrame
 
 SAMPLE = 1.0  # [m] between centre-line points
 CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge
+APPROACH = 80.0  # [m] of each crossing lane traced upstream from the route (a car at 20 m/s covers it in 4 s)
+APPROACH_SAMPLE = 2.0  # [m] between an approach's points
 LaneIndex = tuple[str, str, int]
 
 
@@ -41,6 +47,7 @@ class RouteLanes:
     lanes: tuple[LaneIndex, ...]
     starts: np.ndarray
     conflict_zones: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (Z, 2) [s_in, s_out] [m] along the frame
+    approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream
 
     def lane_at(self, s: float) -> tuple[LaneIndex, float]:
         """The route lane at frame position s and the longitudinal coordinate [m] on it."""
@@ -114,28 +121,96 @@ def build_route(network, lanes: list[LaneIndex]) -> RouteLanes:
     frame = RouteFrame.from_points(frames.points_to_road(pts))
     # the frame's s follows the sampled chords; rescale the lane starts to it
     scale = frame.length / s0 if s0 > 0 else 1.0
+    crossing = crossing_lanes(network, lanes, frame)
+    nodes = {b for _, b, _ in lanes} | {lanes[0][0]}
     return RouteLanes(frame=frame, lanes=tuple(lanes), starts=np.array(starts) * scale,
-                      conflict_zones=conflict_zones(network, lanes, frame))
+                      conflict_zones=conflict_zones(crossing, frame),
+                      approaches=tuple(approach(network, index, long) for index, long in crossing.meets.items()
+                                       if index[0] not in nodes))  # (lanes leaving the route's nodes diverge from it)
 
 
-def conflict_zones(network, lanes: list[LaneIndex], frame: RouteFrame, pad: float = 2.5) -> np.ndarray:
-    """(Z, 2) [s_in, s_out] [m]: where the route's centre line is within a lane width of a lane of
-    another road whose heading there differs by more than ``CROSSING_ANGLE`` (from its direction
-    or the reverse one: lanes alongside, either way, do not count), padded by ``pad`` m
-    (half a car) at both ends."""
+@dataclass(frozen=True)
+class Crossings:
+    """Where other roads' lanes cross or merge into the route: ``flagged`` (n,) per centre-line
+    sample (every ``SAMPLE`` m of s), and per such lane the longitudinal coordinate [m] on it of its
+    first meeting with the route (``meets``)."""
+
+    flagged: np.ndarray
+    meets: dict[LaneIndex, float]
+
+
+def crossing_lanes(network, lanes: list[LaneIndex], frame: RouteFrame) -> Crossings:
+    """The samples of the route's centre line within a lane width of a lane of another road whose
+    heading there differs by more than ``CROSSING_ANGLE`` (from its direction or the reverse one:
+    lanes alongside, either way, do not count), and where each such lane first meets the route."""
     roads = {(a, b) for a, b, _ in lanes} | {(b, a) for a, b, _ in lanes}
-    others = [lane for a, tos in network.graph.items() for b, road in tos.items() if (a, b) not in roads for lane in road]
+    others = [(a, b, k) for a, tos in network.graph.items() for b, road in tos.items() if (a, b) not in roads
+              for k in range(len(road))]
     s = np.arange(0.0, frame.length, SAMPLE)
     x, y, h = frame.to_world(s, np.zeros_like(s))
+    points = frames.points_from_road(np.stack([x, y], axis=-1))  # highway-env's frame
     flagged = np.zeros(s.size, dtype=bool)
-    for lane in others:
-        for i in np.flatnonzero(~flagged):
-            p = frames.points_from_road(np.array([x[i], y[i]]))  # highway-env's frame
-            long, lat = lane.local_coordinates(p)
+    meets: dict[LaneIndex, float] = {}
+    for index in others:
+        lane = network.get_lane(index)
+        for i in range(s.size):
+            long, lat = lane.local_coordinates(points[i])
             if not (-1.0 <= long <= lane.length + 1.0) or abs(lat) > lane.width_at(long):
                 continue
             turn = abs((frames.to_road(lane.heading_at(long)) - h[i] + np.pi) % (2 * np.pi) - np.pi)
-            flagged[i] = min(turn, np.pi - turn) > CROSSING_ANGLE  # crossing or merging, not alongside either way
+            if min(turn, np.pi - turn) > CROSSING_ANGLE:  # crossing or merging, not alongside either way
+                flagged[i] = True
+                meets[index] = min(meets.get(index, np.inf), float(np.clip(long, 0.0, lane.length)))
+    return Crossings(flagged=flagged, meets=meets)
+
+
+def _predecessor(network, index: LaneIndex) -> LaneIndex | None:
+    """The lane whose end meets this lane's start (within a metre), turning least into it."""
+    start_road, _, _ = index
+    lane = network.get_lane(index)
+    start, heading = lane.position(0.0, 0.0), lane.heading_at(0.0)
+    best, best_turn = None, np.inf
+    for a, tos in network.graph.items():
+        for k, cand in enumerate(tos.get(start_road, [])):
+            if np.linalg.norm(cand.position(cand.length, 0.0) - start) > 1.0:
+                continue
+            turn = abs((cand.heading_at(cand.length) - heading + np.pi) % (2 * np.pi) - np.pi)
+            if turn < best_turn:
+                best, best_turn = (a, start_road, k), turn
+    return best
+
+
+def approach(network, index: LaneIndex, long: float, length: float = APPROACH) -> Approach:
+    """The lane ``index`` traced upstream from its longitudinal coordinate ``long`` [m] (where it
+    meets the route) through its predecessors, ``length`` m (or until the road begins)."""
+    lane, u, travelled, seen = network.get_lane(index), float(long), 0.0, {index}
+    limit = float(getattr(lane, "speed_limit", np.nan) or np.nan)
+    pts, heads, curves, dist = [], [], [], []
+    while travelled <= length:
+        if u < 0.0:  # on to the lane before
+            prev = _predecessor(network, index)
+            if prev is None or prev in seen:
+                break
+            index, lane = prev, network.get_lane(prev)
+            seen.add(prev)
+            u += float(lane.length)
+            continue
+        p = lane.position(u, 0.0)
+        pts.append(p)
+        heads.append(lane.heading_at(u))
+        curves.append(lane_curvature(lane, p))
+        dist.append(travelled)
+        u -= APPROACH_SAMPLE
+        travelled += APPROACH_SAMPLE
+    return Approach(points=frames.points_to_road(np.array(pts)), distance=np.array(dist),
+                    heading=frames.to_road(np.array(heads)), curvature=np.array(curves), speed_limit=limit)
+
+
+def conflict_zones(crossing: Crossings, frame: RouteFrame, pad: float = 2.5) -> np.ndarray:
+    """(Z, 2) [s_in, s_out] [m]: the stretches of the route where other roads' lanes cross or merge
+    into it (:func:`crossing_lanes`), padded by ``pad`` m (half a car) at both ends."""
+    s = np.arange(0.0, frame.length, SAMPLE)
+    flagged = crossing.flagged
     if not flagged.any():
         return np.zeros((0, 2))
     edges = np.diff(np.concatenate([[0], flagged.astype(int), [0]]))

@@ -54,6 +54,7 @@ from highway_env.vehicle.kinematics import Vehicle
 from aif_traffic import geometry
 from aif_traffic.adapters.highway import occlusion_env_config
 from aif_traffic.adapters import frames
+from aif_traffic.adapters.approaches import approach_visibility
 from aif_traffic.adapters.highway_route import RouteLanes, build_route, lane_curvature, lanes_beside, route_lanes
 from aif_traffic.envs import register_envs
 from aif_traffic.envs.common import SensorEnv
@@ -377,6 +378,17 @@ class TrafficWorld:
         first_hidden = np.where(seen.all(axis=1), ahead.size, np.argmin(seen, axis=1))
         return np.where(first_hidden > 0, ahead[np.maximum(first_hidden - 1, 0)], 0.0) if ahead.size else np.zeros(0)
 
+    def approach_sight(self) -> tuple[np.ndarray, ...]:
+        """Which points of each approach to the route are in sight (:func:`adapters.approaches.
+        approach_visibility`): the other road users' and the road's objects' bodies occlude."""
+        route = self.ego.lane_route
+        if route is None or not route.approaches:
+            return ()
+        solid = self._others() + list(self.base.road.objects)
+        boxes = np.concatenate([self._box(v) for v in solid]) if solid else np.zeros((0, 5))
+        eye = np.array([self.ego.position[0], frames.to_road(self.ego.position[1])])
+        return approach_visibility(eye, route.approaches, boxes, SENSOR_RANGE)
+
     def sites_in_sight(self, seen: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """What the ego sees of the street's pedestrian sites: (K,) in sight (the site, or the
         pedestrian that started there), (K,) a pedestrian seen, (K, 2) its road-frame position
@@ -422,7 +434,8 @@ class TrafficWorld:
             lane_exit=self._off_road(lateral, lanes, half), road_users=users, lanes=lanes, lane_width=width,
             speed_limit=limit, lane_visibility=visibility, route=frame, frame_pose=pose,
             conflict_zones=np.zeros((0, 2)) if e.lane_route is None else e.lane_route.conflict_zones,
-            ped_observed=observed, ped_present=present, ped_position=position,
+            ped_observed=observed, ped_present=present, ped_position=position, 
+            approaches=() if e.lane_route is None else e.lane_route.approaches, approach_visible=self.approach_sight(),
             conflict=bool(self.street and self.base.conflict()))
 
     def _user_id(self, v) -> int:

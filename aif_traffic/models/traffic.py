@@ -6,7 +6,8 @@ State per particle (columns):
                    on a straight road along x the frame is the road frame, s = x, r = y)
     6 + 11 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature]
                    in the road frame
-    HIDDEN         1 where the particle holds a car hidden in each oncoming lane (below)
+    HIDDEN         not 0 where the particle holds a car hidden in each oncoming lane and on each
+                   approach to the route (1 + which position on the approach's hidden stretch)
     SITES + 6 k    pedestrian site k: [present, crosses, x, y, vx, vy] (1/0, 1/0, m, m/s), road frame
 The road users the driver sees are observed exactly (their slots are set from the observation); a
 user that leaves sight keeps being predicted at its last velocity for ``MEMORY`` s, then its slot
@@ -60,7 +61,9 @@ headway to the vehicle ahead in the ego's lane below ``time_headway`` penalised 
 -½((h_min - h)/σ_h)², and a collision — the ego's body overlapping a road user's — as the safe
 driver's graded conflict (:class:`GradedConflict`), scaled by the speed at which the two bodies
 meet (their closing speed along the road), once per rollout.  Closer than a clearance to another body
-(``CLEARANCE``: 1 m along and 0.4 m across, both gaps at once) costs ``INTRUSION`` · depth² at
+(``CLEARANCE``: 1 m along and 0.4 m across, both gaps at once; a user crossing the ego's way, more
+than 30° apart, is stretched along its motion by ``PASSING_TIME`` at its speed before and after it, so
+a gap taken across its path leaves half a second either side) costs ``INTRUSION`` · depth² at
 every step, depth the share of the clearance intruded (1 when touching): a per-step cost, so that a
 driver already too close to a car beside it always gains by moving away (an event once per
 rollout would cost every plan the same once it has begun).
@@ -78,6 +81,7 @@ from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, GradedConflict, Triangular
 from aif_traffic.compiled import use_compiled
 from aif_traffic.kinematics import step_point_mass
+from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
 from aif_traffic.models.traffic_kernel import site_paths
@@ -96,6 +100,7 @@ LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane (bodies' side
 CLEARANCE = (1.0, 0.4)  # [m] (along, across): the gap between bodies the driver keeps
 BRAKING_MARGIN = 1.5  # a road user seen braking is predicted to brake this much harder (it may be braking for what the ego cannot see)
 ZONE_SPEED = 5.0  # [m/s] below this, time in a conflict zone counts as waiting in it
+PASSING_TIME = 0.3  # [s] a crossing user's body is kept clear of this long before and after it passes
 INTRUSION = 200.0  # [nats per step] at zero gap inside the clearance (a quadratic in the intrusion depth)
 STOP_LINE_DEPTH = 1.0  # [m] along the route: the standing body a red stop line is to the driver
 SITES = HIDDEN + 1  # first state column of the pedestrian sites
@@ -160,6 +165,7 @@ class TrafficModel:
         self._box_frame = box_constants(self.boxes, EGO_LENGTH, EGO_WIDTH)[0]
         self.compiled = use_compiled(pl.compiled)
         self.null = pl.kde_null
+        self.fronts: np.ndarray | None = None  # (A,) [m] per approach to the route, known empty below (hidden_traffic)
 
     @property
     def state_dim(self) -> int:
@@ -169,6 +175,7 @@ class TrafficModel:
     def initial_particles(self, n: int, rng: np.random.Generator) -> np.ndarray:
         """The ego at its start; the hidden-vehicle hypothesis stratified so that round(n p) particles
         hold one (p = ``belief.p_hidden_vehicle``)."""
+        self.fronts = None  # a new episode: nothing known of the approaches yet
         p = np.zeros((n, self.state_dim))
         p[:, X], p[:, VX], p[:, Y] = self.ego_start.x, self.ego_start.speed, self.ego_start.y
         strata = (rng.random() + np.arange(n)) / n
@@ -249,6 +256,7 @@ class TrafficModel:
             live[k] = True
         self._place_stop_lines(out, obs)
         self._place_phantoms(out, obs)
+        self._place_cross_traffic(out, obs)
         return out
 
     def _place_stop_lines(self, particles: np.ndarray, obs: Observation) -> None:
@@ -298,6 +306,37 @@ class TrafficModel:
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
                              EGO_WIDTH, np.pi, 0.0]
         particles[held] = sub
+
+    def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
+        """The hypothesis of a car hidden on each approach to the route (a crossing lane, a
+        roundabout's ring: :mod:`models.hidden_traffic`), held by the particles whose HIDDEN column
+        is not 0, as the oncoming one is.  Where on the hidden stretch it is, is a hypothesis too:
+        at the first observation of a route with approaches the particles holding a hidden car are
+        dealt round the ``POSITIONS`` (HIDDEN = 1 + k, in particle order), and those with HIDDEN = 1
+        + k hold it at position k.  Written into free slots with ids -(200 + j) for this step only."""
+        if not obs.approaches or len(obs.approach_visible) != len(obs.approaches):
+            self.fronts = None
+            return
+        seen = np.array([[u.x, u.y, u.length, u.width, u.heading] for u in obs.road_users], dtype=float).reshape(-1, 5)
+        limit = obs.speed_limit if np.isfinite(obs.speed_limit) else self.preferences.speed.mean
+        self.fronts, cars = update_fronts(self.fronts, obs.approaches, obs.approach_visible, seen, self.dt, limit)
+        held = np.flatnonzero(particles[:, HIDDEN] > 0.5)
+        if held.size and np.all(particles[held, HIDDEN] == 1.0):  # not yet dealt round the positions
+            particles[held, HIDDEN] = 1.0 + np.arange(held.size) % POSITIONS
+        for k in range(POSITIONS):
+            rows = cars[cars[:, 5] == k]
+            group = particles[:, HIDDEN] == 1.0 + k
+            if not rows.shape[0] or not group.any():
+                continue
+            sub = particles[group]
+            s = self._slots(sub)
+            for j, (x, y, h, v, kappa, _) in enumerate(rows):
+                slot = np.flatnonzero(s[0, :, VALID] <= 0.0)
+                if not slot.size:
+                    break
+                s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
+                                 h, kappa]
+            particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
         """The pedestrian road user seen at each site the world reports one at (``ped_present``,
@@ -356,14 +395,55 @@ class TrafficModel:
 
     def hypotheses(self, particles: np.ndarray) -> np.ndarray:
         """The discrete hypotheses the particles stand for, for contingency policies: (P, 2K + 1)
-        per site [present, crosses] and the hidden car; (P, 0) without sites -- the hidden car is
-        never seen in the driver's predictions (it is placed afresh each step), so it alone gives
-        no branch to plan for and such a model plans open loop."""
+        per site [present, crosses] and the hidden car; without sites (P, 1) the hidden car when
+        some particles hold one this step and others do not (the driver may yet see whether it is
+        there: :meth:`phantom_sight`), else (P, 0) -- nothing to branch on: plan open loop."""
         if not self.n_sites:
-            return np.zeros((particles.shape[0], 0))
+            if not self._phantom_slots(particles).any() or np.all(particles[:, HIDDEN] == particles[0, HIDDEN]):
+                return np.zeros((particles.shape[0], 0))
+            return particles[:, [HIDDEN]]
         site = self._site_view(particles)
         return np.concatenate([site[..., [PRESENT, CROSSES]].reshape(particles.shape[0], -1), particles[:, [HIDDEN]]],
                               axis=1)
+
+    def _phantom_slots(self, particles: np.ndarray) -> np.ndarray:
+        """(S,) the slots holding a hidden car of the particles with the hypothesis: an oncoming one
+        (ids -1 ... -99) or one on an approach (ids -200 ...), never a stop line."""
+        s = self._slots(particles)
+        ids, valid = s[..., ID], s[..., VALID] > 0.0
+        return np.any(valid & (ids < 0.0) & ((ids > -100.0) | (ids <= -200.0)), axis=0)
+
+    def phantom_sight(self, slots: np.ndarray, ux, uy, uh, valid):
+        """What the driver would see of the hidden cars along a rollout: the hidden-car slots among
+        the live ``slots`` (P, S, C) and their predictions ux, uy, uh (P, S, H) -> None without one,
+        else (targets (J, H, 2) [m] where each would be, holds (P, J) which particles have it, boxes
+        (H, S', 5) the bodies of the road users every particle holds -- the seen ones, which hide
+        it), for :meth:`phantom_observation`."""
+        ids = slots[..., ID]
+        hidden = np.any(valid & (ids < 0.0) & ((ids > -100.0) | (ids <= -200.0)), axis=0)
+        if not hidden.any():
+            return None
+        js = np.flatnonzero(hidden)
+        holder = np.argmax(valid[:, js], axis=0)  # (J,) a particle that holds each
+        targets = np.stack([ux[holder, js], uy[holder, js]], axis=-1)  # (J, H, 2)
+        shared = np.flatnonzero(np.all(valid, axis=0) & (ids[0] >= 0.0))
+        lw = np.broadcast_to(slots[0, shared][:, None, [ULEN, UWID]], (shared.size, ux.shape[-1], 2))
+        boxes = np.concatenate([ux[0, shared][..., None], uy[0, shared][..., None], lw, uh[0, shared][..., None]],
+                               axis=-1).transpose(1, 0, 2)  # (H, S', 5)
+        return targets, valid[:, js], boxes
+
+    def phantom_observation(self, x: np.ndarray, y: np.ndarray, sight, t: int) -> np.ndarray:
+        """What the ego sees of the hidden cars from road-frame positions x, y (M, P) after step t:
+        (M, P, 3J), per hidden car [in sight, its x, y when a particle holding it sees it, else the
+        null placeholder] -- as :meth:`site_observation` for the sites.  In sight: the line from the
+        ego's centre to where the car would be misses the seen road users' bodies at that step."""
+        targets, holds, boxes = sight
+        eye = np.stack([x, y], axis=-1)[..., None, :]  # (M, P, 1, 2)
+        visible = geometry.line_of_sight(eye, targets[None, None, :, t], boxes[t])  # (M, P, J)
+        seen = visible & holds[None]
+        per = np.stack([visible.astype(float), np.where(seen, targets[None, None, :, t, 0], self.null),
+                        np.where(seen, targets[None, None, :, t, 1], self.null)], axis=-1)  # (M, P, J, 3)
+        return per.reshape(per.shape[0], per.shape[1], -1)
 
     def to_action(self, action: np.ndarray) -> Action:
         return Action(acceleration=float(action[0]), lateral_acceleration=float(action[1]))
@@ -404,17 +484,29 @@ class TrafficModel:
         (particle p follows branch min(p, B - 1) once it has seen something the lower ones have not;
         before that its group's branch: :meth:`branched_paths`) -> log preferences (M, P, H).
 
-        Without pedestrian sites there is no epistemic value (what is in sight is seen exactly, and
-        the hidden car is never seen in the predictions); with sites the rollout gives the predicted
-        site observations (M, P, H, 3K) for the agent's entropy, and for contingency policies the
-        groups and the branches as applied."""
+        What is in sight is seen exactly, so open loop without pedestrian sites there is no
+        epistemic value; with sites the rollout gives the predicted site observations (M, P, H, 3K)
+        for the agent's entropy.  Contingency policies also predict what the driver would see of the
+        hidden cars (:meth:`phantom_observation`): the rollout gives the observations, the groups
+        and the branches as applied, so seeing whether a car is there counts as information, and a
+        branch can act on it."""
         contingent = plans.ndim == 4
         m, h = plans.shape[0], plans.shape[-2]
         peds = self.pedestrian_paths(particles, h) if self.n_sites else None
+        s = self._slots(particles)  # (P, S, C)
+        live = np.flatnonzero((s[..., VALID] > 0.0).any(axis=0))  # only the slots some particle holds
+        s = s[:, live]
+        valid = s[..., VALID] > 0.0
+        preds = None
+        if np.any(valid):
+            braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
+            preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
+                                 s[..., UHD], s[..., UK], h)  # (P, S, H) x, y, vx, vy, heading
         obs = groups = applied = None
         if contingent:  # (M, P, H): each particle drives its own branch
+            sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
             branch_of = np.minimum(np.arange(particles.shape[0]), plans.shape[1] - 1)
-            ss, vss, ass, rs, vrs, applied, obs, groups = self.branched_paths(particles, plans, branch_of, peds)
+            ss, vss, ass, rs, vrs, applied, obs, groups = self.branched_paths(particles, plans, branch_of, peds, sight)
             lateral = applied[..., 1]
         else:
             ss, vss, ass, rs, vrs = self.ego_paths(particles[0], plans)  # (M, 1, H) in the lane frame: every particle holds the same ego
@@ -425,14 +517,8 @@ class TrafficModel:
         log_pref = (pref.speed.log_prob(speed) + pref.acceleration.log_prob(ass)
                     + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs)
                     - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss))
-        s = self._slots(particles)  # (P, S, C)
-        live = np.flatnonzero((s[..., VALID] > 0.0).any(axis=0))  # only the slots some particle holds
-        s = s[:, live]
-        valid = s[..., VALID] > 0.0
-        if np.any(valid):
-            braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
-            ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
-                                                s[..., UHD], s[..., UK], h)  # (P, S, H)
+        if preds is not None:
+            ux, uy, uvx, uvy, uh = preds
             ego = self.ego_in_road(ss, vss, rs, vrs)
             near = self.within_reach(ego, ux, uy, s, valid)  # (S,) the others cannot change any term
             if near.any():
@@ -451,20 +537,21 @@ class TrafficModel:
             return Rollout(log_preference=log_pref, observations=obs)
         return Rollout(log_preference=log_pref, epistemic=np.zeros((m, h)))
 
-    def branched_paths(self, particles: np.ndarray, tree: np.ndarray, branch_of: np.ndarray, peds):
+    def branched_paths(self, particles: np.ndarray, tree: np.ndarray, branch_of: np.ndarray, peds, sight=None):
         """The ego under contingency policies, step by step: tree (M, B, H, 2), branch_of (P,).
 
         At each step a particle applies its group's branch (the group: the lowest index whose
         predicted site observations have all been the same as its own,
         :meth:`OcclusionModel.group_paths`), steps the point mass, and sees what it would see from
-        there (:meth:`site_observation`); on a straight road (the identity frame) with
-        ``planner.compiled`` the fused loop :func:`traffic_kernel.site_paths` does the same.  Returns
-        s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied (M, P, H, 2), the
-        observations (M, P, H, 3K) and the groups (M, P, H) int."""
+        there (:meth:`site_observation`, and :meth:`phantom_observation` of the hidden cars of
+        ``sight``, :meth:`phantom_sight`); on a straight road (the identity frame) with sites, no
+        hidden car and ``planner.compiled`` the fused loop :func:`traffic_kernel.site_paths` does the
+        same.  Returns s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied
+        (M, P, H, 2), the observations (M, P, H, 3K + 3J) and the groups (M, P, H) int."""
         m, _, h, _ = tree.shape
         p = particles.shape[0]
         e = particles[0]
-        if self.compiled and self.frame.identity and peds is not None:  # the compiled twin (traffic_kernel)
+        if self.compiled and self.frame.identity and peds is not None and sight is None:  # the compiled twin (traffic_kernel)
             present, px, py, _ = peds
             targets = np.where(present[..., None, None], np.stack([px, py], axis=-1), self.sites[:, None, :])
             xs, vxs, axs, ys, vys, obs, groups, applied = site_paths(
@@ -475,7 +562,8 @@ class TrafficModel:
         ss, vss, ass, rs, vrs = (np.empty((m, p, h)) for _ in range(5))
         applied = np.empty((m, p, h, 2))
         groups = np.empty((m, p, h), dtype=np.int64)
-        obs = np.empty((m, p, h, 3 * self.n_sites))
+        n_obs = 3 * self.n_sites + (0 if sight is None else 3 * sight[0].shape[0])
+        obs = np.empty((m, p, h, n_obs))
         rep = np.zeros((m, p), dtype=np.int64)
         rows = np.arange(m)[:, None]
         for t in range(h):
@@ -484,9 +572,12 @@ class TrafficModel:
             applied[:, :, t] = action
             s, vs, a_s, r, vr, _ = step_point_mass(s, vs, r, vr, action[..., 0], action[..., 1], self.dt)
             ss[:, :, t], vss[:, :, t], ass[:, :, t], rs[:, :, t], vrs[:, :, t] = s, vs, a_s, r, vr
-            if peds is not None:
+            if n_obs:
                 x, y, _ = self.frame.to_world(s, r)
-                obs[:, :, t] = self.site_observation(x, y, peds, t)
+                parts = [] if peds is None else [self.site_observation(x, y, peds, t)]
+                if sight is not None:
+                    parts.append(self.phantom_observation(x, y, sight, t))
+                obs[:, :, t] = np.concatenate(parts, axis=-1) if len(parts) > 1 else parts[0]
                 rep = OcclusionModel.group_paths(rep, obs[:, :, t])
         return ss, vss, ass, rs, vrs, applied, obs, groups
 
@@ -667,11 +758,16 @@ class TrafficModel:
         if np.all(hs == 0.0):  # a straight road along x: the road frame is the ego's
             dx, dy, fwd = wx, wy, uvx[None]
             along, across = length, width
+            keep_x, keep_y = along, across
         else:
             c, s = np.cos(hs), np.sin(hs)
             dx, dy, fwd = c * wx + s * wy, c * wy - s * wx, c * uvx[None] + s * uvy[None]
             rel_c, rel_s = np.abs(np.cos(uh[None] - hs)), np.abs(np.sin(uh[None] - hs))
             along, across = rel_c * length + rel_s * width, rel_s * length + rel_c * width
+            # a user crossing the ego's way (more than 30 degrees apart) is kept clear of by
+            # PASSING_TIME before and after it passes: its body stretched along its motion
+            stretch = np.where(rel_s > 0.5, 2.0 * PASSING_TIME * np.hypot(uvx, uvy)[None], 0.0)
+            keep_x, keep_y = along + rel_c * stretch, across + rel_s * stretch
         every = bool(valid.all())  # (the usual case: the shared, seen users) no mask to apply
         v = valid[None, :, :, None]
         gap_x = np.abs(dx) - (along + EGO_LENGTH) / 2.0  # body gaps along and across (< 0 overlapping)
@@ -679,8 +775,10 @@ class TrafficModel:
         overlap = (gap_x < 0.0) & (gap_y < 0.0)
         if not every:
             overlap &= v
+        keep_gx = np.abs(dx) - (keep_x + EGO_LENGTH) / 2.0  # the gaps to the body kept clear of
+        keep_gy = np.abs(dy) - (keep_y + EGO_WIDTH) / 2.0
         # the shallower intrusion of the two clearances: min(clip(1 - a), clip(1 - b)) = clip(1 - max(a, b))
-        depth = np.clip(1.0 - np.maximum(gap_x / CLEARANCE[0], gap_y / CLEARANCE[1]), 0.0, 1.0)
+        depth = np.clip(1.0 - np.maximum(keep_gx / CLEARANCE[0], keep_gy / CLEARANCE[1]), 0.0, 1.0)
         hit = overlap.any(axis=2)
         if hit.any():  # the speed at which they meet
             rel = np.where(overlap, np.hypot(uvx[None] - evx, uvy[None] - evy), 0.0).max(axis=2)

@@ -63,7 +63,7 @@ driver's graded conflict (:class:`GradedConflict`), scaled by the speed at which
 meet (their closing speed along the road), once per rollout.  Closer than a clearance to another body
 (``CLEARANCE``: 1 m along and 0.4 m across, both gaps at once; a user crossing the ego's way, more
 than 30° apart, is stretched along its motion by ``PASSING_TIME`` at its speed before and after it, so
-a gap taken across its path leaves half a second either side) costs ``INTRUSION`` · depth² at
+a gap taken across its path leaves 0.3 s either side) costs ``INTRUSION`` · depth² at
 every step, depth the share of the clearance intruded (1 when touching): a per-step cost, so that a
 driver already too close to a car beside it always gains by moving away (an event once per
 rollout would cost every plan the same once it has begun).

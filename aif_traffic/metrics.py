@@ -231,6 +231,25 @@ def summary_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     return kind_of(scenario.model).load("metrics")(rows, scenario)
 
 
+def changing_lanes(lanes: np.ndarray, offsets: np.ndarray, width: float, tolerance: float = 0.5) -> np.ndarray:
+    """(T,) bool: the steps at which the ego is changing lanes, from its lane at every step --
+    ``lanes`` (T,) [m] the offset of the lane it is on across the route (the CSV's ``lane_centre``:
+    0 the route's own lane) -- and its distance from that lane's centre line ``offsets`` (T,) [m].
+
+    A lane change is in progress at step k when the ego is not settled in a lane (settled: within
+    ``tolerance`` of the centre of the lane it is on) and its target lane differs from its current
+    one: the lane of the next settled step lies more than half a lane ``width`` [m] across from
+    the lane of the last settled step (before the first or after the last settled step: the lane
+    it is on then).  A swerve that comes back to the lane it left is no lane change."""
+    lanes, settled = np.asarray(lanes, dtype=float), np.abs(np.asarray(offsets, dtype=float)) <= tolerance
+    idx = np.arange(lanes.size)
+    last = np.maximum.accumulate(np.where(settled, idx, -1))
+    following = np.minimum.accumulate(np.where(settled, idx, lanes.size)[::-1])[::-1]
+    current = np.where(last >= 0, lanes[np.maximum(last, 0)], lanes)
+    target = np.where(following < lanes.size, lanes[np.minimum(following, lanes.size - 1)], lanes)
+    return ~settled & (np.abs(target - current) > 0.5 * width)
+
+
 def traffic_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     """collision (the ego's body touched a road user or an object), contact_speed (its speed then
     [m/s]), collided_with (the other's kind, "" none), min_time_headway (smallest lead gap / own

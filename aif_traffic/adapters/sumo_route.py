@@ -316,6 +316,36 @@ def lanes_beside(net, route: SumoRoute, s: float) -> tuple[np.ndarray, float, fl
     return np.array(rows), float(np.median(widths)), float(limit_lane.getSpeed())
 
 
+def lane_on(net, route: SumoRoute, s: float, x: float, y: float) -> tuple[str, float]:
+    """The lane a body centred at (x, y) [m] at frame position s is on, and its signed distance
+    [m] (+ left of the lane's direction) from that lane's centre line (sumolib's shape, not the
+    route frame): in a junction the route's internal lane there; on an edge the lane of that edge
+    the ego may use whose centre line is nearest (the route's own lane or one beside it)."""
+    piece = route.piece_at(s)
+    lane = net.getLane(piece.lane)
+    if not piece.internal:
+        lanes = passenger_lanes(lane.getEdge())
+        point = np.array([x, y])
+        lane = min(lanes, key=lambda ln: abs(_distance(ln, point)))
+    return lane.getID(), _signed_distance(lane, np.array([x, y]))
+
+
+def _distance(lane, point: np.ndarray) -> float:
+    a, d = _segments(lane.getShape())
+    t = np.clip(np.einsum("gk,gk->g", point - a, d) / np.maximum(np.sum(d * d, 1), 1e-12), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(a + t[:, None] * d - point, axis=1)))
+
+
+def _signed_distance(lane, point: np.ndarray) -> float:
+    """Distance [m] from ``point`` to a lane's centre line, + on its left (the side of the nearest segment)."""
+    a, d = _segments(lane.getShape())
+    t = np.clip(np.einsum("gk,gk->g", point - a, d) / np.maximum(np.sum(d * d, 1), 1e-12), 0.0, 1.0)
+    gaps = np.linalg.norm(a + t[:, None] * d - point, axis=1)
+    g = int(np.argmin(gaps))
+    side = d[g, 0] * (point[1] - a[g, 1]) - d[g, 1] * (point[0] - a[g, 0])
+    return float(gaps[g] if side >= 0.0 else -gaps[g])
+
+
 def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
     """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
     lane, or an unknown one); per-lane profiles are kept in ``cache``."""
@@ -341,4 +371,4 @@ def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
 
 
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lanes_beside", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+           "lane_on", "lanes_beside", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

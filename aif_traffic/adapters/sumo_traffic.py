@@ -52,6 +52,7 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vt
 SENSOR_RANGE = 150.0  # [m], as highway-env's traffic world
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
+INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
@@ -178,11 +179,7 @@ class SumoTrafficWorld(SumoWorld):
         self._add_ego()
         self._collided, self.collided_with, self.contact_speed = False, "", None
         self._init_state(seed)
-        self._place()
-        traci.simulation.step()
-        if EGO not in traci.vehicle.getIDList():
-            raise ScenarioError(self.scenario.source, "ego.depart_pos", "a start where SUMO can put the ego on the "
-                                f"first edge of its route ({self.route.edges[0]})")
+        self._insert_ego()
         traci.vehicle.setSpeedMode(EGO, 0)
         traci.vehicle.setLaneChangeMode(EGO, 0)
         self.t = 0.0
@@ -196,6 +193,19 @@ class SumoTrafficWorld(SumoWorld):
         """The ego on its route with its start speed, its front at the start (SUMO's departPos)."""
         front = self.route.pieces[0].lane_position(self.setup.start_s + EGO_LENGTH / 2.0)
         self._add_vehicle(EGO, "ego", departSpeed=str(self.setup.start_speed), departPos=f"{max(front, 0.0):.3f}")
+
+    def _insert_ego(self) -> None:
+        """Let SUMO insert the ego as it inserts its own vehicles: at its start (front at the
+        departPos) and start speed once that is safe behind the traffic already there, stepping
+        SUMO up to ``INSERTION_WAIT`` s (the streets' traffic goes on meanwhile); the ego's place
+        is imposed only from then on."""
+        traci = self.traci
+        for _ in range(int(round(INSERTION_WAIT / DT))):
+            traci.simulation.step()
+            if EGO in traci.vehicle.getIDList():
+                return
+        raise ScenarioError(self.scenario.source, "ego.depart_pos", "a start where SUMO can put the ego on the first "
+                            f"edge of its route ({self.route.edges[0]}) within {INSERTION_WAIT:g} s")
 
     def _init_state(self, seed: int) -> None:
         """The ego's point mass in the route frame: [s, vs, r, vr] and the accelerations [a_s, a_r]."""

@@ -103,6 +103,10 @@ SITE_COLUMNS = 6
 PRESENT, CROSSES, PX, PY, PVX, PVY = range(SITE_COLUMNS)
 WALKING = 0.2  # [m/s] a pedestrian faster than this is walking: its intent to cross is seen
 PEDESTRIAN_CONFLICT_SPEED = 10.0  # [m/s] a conflict or contact with a pedestrian at this speed costs the full penalty
+LANE_TOLERANCE = 0.3  # [m] from its lane's centre a driver keeping its lane stays within (the ego's lane-keeping check allows 0.5 m)
+SWERVE = 10.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lane (a quadratic in the excess)
+CENTRE_OMEGA = 1.5  # [rad/s] of the candidate plans' return to the lane centre (settled in about 3 s)
+PEDESTRIAN_EXTENT = 1.0  # [m] a road user's body no longer and no wider than this is a pedestrian's to the driver
 CREEP_SPEED = 1.5  # [m/s] of the candidate plans that edge forward into view of a site
 
 
@@ -433,6 +437,7 @@ class TrafficModel:
             braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
             ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
                                                 s[..., UHD], s[..., UK], h)  # (P, S, H)
+            ux, uy, uvx, uvy, uh, s, valid = self.pedestrians_may_stop(ux, uy, uvx, uvy, uh, s, valid)
             ego = self.ego_in_road(ss, vss, rs, vrs)
             near = self.within_reach(ego, ux, uy, s, valid)  # (S,) the others cannot change any term
             if near.any():
@@ -450,6 +455,27 @@ class TrafficModel:
         if obs is not None:
             return Rollout(log_preference=log_pref, observations=obs)
         return Rollout(log_preference=log_pref, epistemic=np.zeros((m, h)))
+
+    @staticmethod
+    def pedestrians_may_stop(ux, uy, uvx, uvy, uh, slots, valid):
+        """Each walking pedestrian (a body no longer and no wider than ``PEDESTRIAN_EXTENT``, faster
+        than ``WALKING``) is also predicted standing where it is now: a pedestrian crossing in front
+        may stop in the ego's path (SUMO's do, on a crossing, when a vehicle comes), so the driver
+        does not plan to pass just behind one.  Paths (P, S, H), slots (P, S, C), valid (P, S) ->
+        the same with the standing copies appended along S."""
+        walking = ((slots[..., ULEN] <= PEDESTRIAN_EXTENT) & (slots[..., UWID] <= PEDESTRIAN_EXTENT) & valid
+                   & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING))  # (P, S)
+        pick = np.flatnonzero(walking.any(axis=0))
+        if not pick.size:
+            return ux, uy, uvx, uvy, uh, slots, valid
+        stand = lambda a: np.broadcast_to(a[:, pick, :1], a[:, pick].shape)  # noqa: E731 - (P, S', H) at its place
+        still = np.zeros(ux[:, pick].shape)
+        copies = slots[:, pick].copy()
+        copies[..., UVX] = copies[..., UVY] = copies[..., UAX] = 0.0
+        return (np.concatenate([ux, stand(ux)], axis=1), np.concatenate([uy, stand(uy)], axis=1),
+                np.concatenate([uvx, still], axis=1), np.concatenate([uvy, still], axis=1),
+                np.concatenate([uh, stand(uh)], axis=1), np.concatenate([slots, copies], axis=1),
+                np.concatenate([valid, walking[:, pick]], axis=1))
 
     def branched_paths(self, particles: np.ndarray, tree: np.ndarray, branch_of: np.ndarray, peds):
         """The ego under contingency policies, step by step: tree (M, B, H, 2), branch_of (P,).
@@ -618,14 +644,23 @@ class TrafficModel:
         return np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
 
     def lane_log_prob(self, ys: np.ndarray) -> np.ndarray:
-        """Lane keeping around the nearest lane centre, and the road's edges: (...) -> (...)."""
+        """Lane keeping around the nearest lane centre, a swerve within the lane, and the road's
+        edges: ys (..., H) [m] -> (..., H).
+
+        A path that ends (its last step) in the lane it starts in (its first step) keeps lane:
+        each of its steps farther than ``LANE_TOLERANCE`` from the centre costs ``SWERVE`` ·
+        (excess / 0.1 m)² -- a driver keeping its lane does not edge around what is in it, it
+        brakes; a path that ends in another lane is changing lanes and pays the triangle only."""
         centres = self.lanes[:, 0]
-        offset = ys[..., None] - centres  # (..., L)
-        nearest = np.take_along_axis(offset, np.abs(offset).argmin(axis=-1)[..., None], axis=-1)[..., 0]
+        offset = ys[..., None] - centres  # (..., H, L)
+        index = np.abs(offset).argmin(axis=-1)  # (..., H) the nearest lane at each step
+        nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
         half = self.lane_width / 2.0
         outside = (ys > centres.max() + half) | (ys < centres.min() - half)
         tri = Triangular(-half, half, 0.0)
-        return tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside)
+        keeps = index[..., :1] == index[..., -1:]  # (..., 1) no lane change in this path
+        excess = np.where(keeps, np.maximum(np.abs(nearest) - LANE_TOLERANCE, 0.0), 0.0)
+        return tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
 
     def traffic_log_prob(self, ego, ux, uy, uvx, uvy, uh, slots, valid) -> np.ndarray:
         """Collision (graded, once per rollout), clearance and time headway: the ego's road-frame
@@ -713,8 +748,10 @@ class TrafficModel:
             room = float(ahead.min()) - (s0 + EGO_LENGTH / 2.0) - 0.5
             if room > 0.5 and v0 > 0.1:
                 brakes.append(self.braking_profile(v0, max(-v0 * v0 / (2.0 * room), low), horizon))
+        centre, _ = self.ego_lane(particles[0])
         for target in lat:
-            lateral = self.lane_change_profile(0.0 if target is None else target - y0, horizon)
+            lateral = (self.centre_profile(centre - y0, float(particles[0, VY]), horizon) if target is None
+                       else self.lane_change_profile(target - y0, horizon))
             for lon in [np.zeros(horizon), self.track_profile(v0, horizon), self.track_profile(v0, horizon, high)] + brakes:
                 out.append(np.stack([lon, lateral], axis=-1))
         plans = np.clip(np.array(out), self.action_space.low, self.action_space.high)
@@ -773,6 +810,19 @@ class TrafficModel:
         t = (np.arange(n) + 0.5) * self.dt
         out = np.zeros(horizon)
         out[:n] = 2.0 * np.pi * offset / duration**2 * np.sin(2.0 * np.pi * t / duration)
+        return out
+
+    def centre_profile(self, offset: float, vr0: float, horizon: int, omega: float = CENTRE_OMEGA) -> np.ndarray:
+        """(H,) lateral accelerations that bring the point mass from ``offset`` [m] beside its lane's
+        centre (centre minus position) at lateral speed ``vr0`` [m/s] back to rest on the centre: a
+        critically damped return, a = omega^2 e - 2 omega v (e the remaining offset), integrated as
+        :meth:`ego_paths` integrates (all zeros on the centre at rest)."""
+        out, e, v = np.zeros(horizon), float(offset), float(vr0)
+        for t in range(horizon):
+            out[t] = omega * omega * e - 2.0 * omega * v
+            v_next = v + out[t] * self.dt
+            e -= 0.5 * (v + v_next) * self.dt
+            v = v_next
         return out
 
     def track_profile(self, v0: float, horizon: int, rate: float = 1.5, target: float | None = None) -> np.ndarray:

@@ -43,13 +43,19 @@ ego's centre past the known occluders and the pedestrian's position when one is 
 Predictions (documented choice): each road user follows its lane as the driver sees it bend under
 it -- an arc of the lane's curvature at the user's position (a straight line on a straight lane) --
 at its speed, with its observed acceleration along the path until it stops (a braking leader is
-predicted to stop, not to go on at its current speed).  The ego's planned (s, r) paths are mapped
+predicted to stop, not to go on at its current speed); a walking pedestrian (a body within
+``PEDESTRIAN_EXTENT``) is predicted both walking on and standing where it is (it may stop in the
+ego's path, as SUMO's persons on a crossing do: :meth:`pedestrians_may_stop`).  The ego's planned (s, r) paths are mapped
 to the road frame through the route frame and met with the users there: each pair's gaps are
 measured along and across the ego's heading, the user's body projected on those axes.
 
 Preferences over each predicted step: speed N(v_pref, σ) (v_pref the road's speed limit unless
 the scenario sets one), accelerations N(0, σ_a) on both axes, lane keeping as a triangle around
-the *nearest* lane centre (any lane the road has), the lateral acceleration felt in a curve
+the *nearest* lane centre (any lane the road has) -- and, for a path that ends in the lane it
+starts in (it keeps its lane), ``SWERVE`` · (excess / 0.1 m)² at each step farther than
+``LANE_TOLERANCE`` from the centre: a driver keeping its lane does not edge around what is in it,
+it brakes (a path to another lane is a lane change and pays the triangle only) --, the lateral
+acceleration felt in a curve
 (v² κ at the route's curvature κ, a zero-mean Gaussian of spread ``curve_acceleration_std``,
 scored apart from the commanded lateral acceleration: only slowing down lowers it, drifting across
 the lane does not),
@@ -104,7 +110,8 @@ PRESENT, CROSSES, PX, PY, PVX, PVY = range(SITE_COLUMNS)
 WALKING = 0.2  # [m/s] a pedestrian faster than this is walking: its intent to cross is seen
 PEDESTRIAN_CONFLICT_SPEED = 10.0  # [m/s] a conflict or contact with a pedestrian at this speed costs the full penalty
 LANE_TOLERANCE = 0.3  # [m] from its lane's centre a driver keeping its lane stays within (the ego's lane-keeping check allows 0.5 m)
-SWERVE = 10.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lane (a quadratic in the excess)
+SWERVE = 3.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lane (a quadratic in the excess)
+CENTRE_DEADBAND = 0.1  # [m], [m/s] closer to the lane centre and slower across it the ego is settled (no return planned)
 CENTRE_OMEGA = 1.5  # [rad/s] of the candidate plans' return to the lane centre (settled in about 3 s)
 PEDESTRIAN_EXTENT = 1.0  # [m] a road user's body no longer and no wider than this is a pedestrian's to the driver
 CREEP_SPEED = 1.5  # [m/s] of the candidate plans that edge forward into view of a site
@@ -731,7 +738,8 @@ class TrafficModel:
 
     # -- policies considered first --------------------------------------------------------------
     def candidate_plans(self, particles: np.ndarray, branches: int, horizon: int) -> np.ndarray:
-        """Structured candidates (C, B, H, 2): staying in the ego's lane or changing to each adjacent
+        """Structured candidates (C, B, H, 2): staying in the ego's lane (back to its centre and at
+        rest across it: :meth:`centre_profile`) or changing to each adjacent
         lane (its own direction's or a shared one), each with keeping the speed, returning to the
         preferred speed (comfortably, or at the acceleration bound to take a gap), braking at half
         the bound, an emergency stop at the bound, or stopping just before the next conflict zone
@@ -816,8 +824,11 @@ class TrafficModel:
         """(H,) lateral accelerations that bring the point mass from ``offset`` [m] beside its lane's
         centre (centre minus position) at lateral speed ``vr0`` [m/s] back to rest on the centre: a
         critically damped return, a = omega^2 e - 2 omega v (e the remaining offset), integrated as
-        :meth:`ego_paths` integrates (all zeros on the centre at rest)."""
+        :meth:`ego_paths` integrates; all zeros within ``CENTRE_DEADBAND`` of the centre at less
+        than ``CENTRE_DEADBAND`` per second across (settled: it holds its course)."""
         out, e, v = np.zeros(horizon), float(offset), float(vr0)
+        if abs(e) < CENTRE_DEADBAND and abs(v) < CENTRE_DEADBAND:
+            return out
         for t in range(horizon):
             out[t] = omega * omega * e - 2.0 * omega * v
             v_next = v + out[t] * self.dt

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Traffic at the hand-written junction, driven and routed by SUMO (flows with a departure
-     probability per second, drawn from SUMO's seed; the bus line every 45 s): bus line 1 from the
-     south, straight through the lights into the bus bay, 15 s at the stop, then merging into the
+     probability per second, drawn from SUMO's seed; the bus line every 45 s from t = 30 s): bus line 1 from the
+     south, straight through the lights into the bus bay, 40 s at the stop, then merging into the
      north arm's lane; cars on every arm (oncoming to the ego's left turn, behind it, and turning
      into the north arm beside the bus bay), bicycles and persons on the sidewalks and crossings.
      The ego (added by the package) drives the route "ego": in from the west, left at the lights
@@ -14,8 +14,8 @@
 
     <route id="ego" edges="w_in0 w_in1 n_out1 n_out2"/>
 
-    <flow id="bus_line1" type="bus" line="1" from="s_in" to="n_out2" begin="0" end="3600" period="45">
-        <stop busStop="stop_north" duration="15"/>
+    <flow id="bus_line1" type="bus" line="1" from="s_in" to="n_out2" begin="30" end="3600" period="45">
+        <stop busStop="stop_north" duration="40"/>
     </flow>
     <flow id="oncoming" type="car" from="e_in" to="w_out0" begin="0" end="3600" probability="0.04"/>
     <flow id="west_straight" type="car" from="w_in0" to="e_out" begin="0" end="3600" probability="0.02"/>

@@ -19,6 +19,7 @@ from aif_traffic.adapters.sumo_route import lane_on
 from aif_traffic.cli import main
 from aif_traffic.metrics import changing_lanes
 from aif_traffic.models import make_agent
+from aif_traffic.records import Action
 from aif_traffic.runner import run_episode
 from aif_traffic.scenario import EGO_LENGTH, load_scenario
 from tests.conftest import SCENARIOS
@@ -117,21 +118,24 @@ def test_each_new_world_validates_with_a_route_of_three_edges_and_a_turn_through
 
 
 def test_the_bus_stop_world_has_a_bus_line_stopping_beside_the_ego_route():
-    """bus_stop.add.xml's stop lies in the bus bay of the ego's third edge; SUMO's bus of line 1
-    stands at it while the ego passes (50 s of warm-up: the first bus is there)."""
-    scenario = load_scenario(SCENARIOS / "traffic" / "bus_stop_sumo.toml", ["duration=0.2"])
+    """bus_stop.add.xml's stop lies in the bus bay beside the ego's third edge; SUMO's bus of
+    line 1 comes in from the south and stands at it (the ego held at its start meanwhile)."""
+    scenario = load_scenario(SCENARIOS / "traffic" / "bus_stop_sumo.toml", ["duration=0.2", "ego.depart_speed=0.0"])
     world = make_world(scenario)
     try:
         world.reset(0)
         tr = world.traci
         (stop,) = tr.busstop.getIDList()
         lane = tr.busstop.getLaneID(stop)
-        waiting = tr.busstop.getVehicleIDs(stop)
-        buses = [v for v in tr.vehicle.getIDList() if tr.vehicle.getVehicleClass(v) == "bus"]
+        seen = set()
+        for _ in range(100):  # 20 s
+            world.step(Action(acceleration=0.0))
+            seen |= set(tr.busstop.getVehicleIDs(stop))
+        kinds = {tr.vehicle.getVehicleClass(v) for v in seen if v in tr.vehicle.getIDList()}
     finally:
         world.close()
-    assert lane == "n_out1_1" and lane.rsplit("_", 1)[0] in world.route.edges
-    assert buses and set(waiting) <= set(buses) and waiting
+    assert lane == "n_out1_1" and "n_out1" in world.route.edges
+    assert any(v.startswith("bus_line1.") for v in seen) and kinds <= {"bus"}
 
 
 @pytest.mark.parametrize("name", NEW)

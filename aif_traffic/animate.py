@@ -226,7 +226,8 @@ def _lane_extent(scenario, d: dict, window: tuple[float, float], layers) -> tupl
         lo, hi = np.nanmin(d["x"]) + window[0], np.nanmax(d["x"]) + window[1]
         for centre, width in layers.lanes:
             part = clip_lane(centre, lo, hi)
-            if part.shape[0] >= 2 and abs(part[-1, 0] - part[0, 0]) > abs(part[-1, 1] - part[0, 1]):  # along x
+            run = part[-1] - part[0] if part.shape[0] >= 2 else np.zeros(2)  # (dx, dy) end to end
+            if part.shape[0] >= 2 and abs(run[0]) > abs(run[1]):  # along x
                 ys += [float(part[:, 1].min()) - width / 2.0 - 1.0, float(part[:, 1].max()) + width / 2.0 + 1.0]
     return max(min(ys), -15.0), min(max(ys), 15.0)
 

@@ -189,7 +189,7 @@ def test_on_a_route_that_turns_the_view_follows_the_ego_across_too(tmp_path):
     """roundabout-v0: the ego heads north into the ring, so a window fixed in y would lose it."""
     from aif_traffic.traffic_view import TrafficScene, load_layers
 
-    csv = _run(tmp_path, SCENARIOS / "traffic" / "roundabout.toml", ["duration=3.0"])
+    csv = _run(tmp_path, SCENARIOS / "traffic" / "roundabout.toml", ["duration=5.0"])
     _, traj = io.read_csv(csv)
     d = {c: np.array([r[c] for r in traj], dtype=float) for c in ("step", "t", "x", "y", "heading", "speed")}
     scene = TrafficScene(d, load_layers(csv, json.loads(csv.with_suffix(".json").read_text())), (-45.0, 45.0))

@@ -153,7 +153,7 @@ def test_urban_background_traffic_is_free_to_cross_the_egos_path(scenarios_dir):
             for _ in range(scenario.steps):
                 world.step(Action(acceleration=0.0))
                 tr, (x, y, _, _) = world.traci, world._pose()
-                ego = np.array(world._to_sumo(x, y))
+                ego = np.array(world.road.to_sumo(x, y)[:2])
                 for v in tr.vehicle.getIDList():
                     if not v.startswith(crossing):
                         continue

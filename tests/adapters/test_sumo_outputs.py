@@ -146,7 +146,8 @@ def test_fcd_and_the_scenarios_outputs_go_beside_the_csv_which_stays_the_same(tm
     written = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file())
     assert written == sorted(f"{d}/occlusion_pedestrian_sumo/sumo/{f}" for d, f in [
         ("out", "seed0.csv"), ("out", "seed0.json"), ("out", "seed0.fcd.xml"), ("out", "seed0.trips.xml"),
-        ("out", "xml/seed0.summary.xml"), ("plain", "seed0.csv"), ("plain", "seed0.json")])  # no message log left
+        ("out", "xml/seed0.summary.xml"), ("out", "seed0.road_users.csv"), ("plain", "seed0.csv"),
+        ("plain", "seed0.json"), ("plain", "seed0.road_users.csv")])  # no message log left
     assert list(sumolib.xml.parse(str(run / "seed0.trips.xml"), "tripinfos"))  # SUMO's own files, readable
     assert list(sumolib.xml.parse(str(run / "xml" / "seed0.summary.xml"), "step"))
     # one timestep per SUMO step: the 1 s warm-up (5 steps, no ego yet), then one per CSV row

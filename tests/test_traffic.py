@@ -155,12 +155,10 @@ def test_roundabout_the_ego_follows_its_route_through_the_ring_without_contact()
     assert heading.max() - heading.min() > np.pi / 2  # it went round, not straight on
 
 
-def crossing_scene(car_longitudinal: float, seed: int = 0):
-    """intersection-v0 holding only the ego (its own start and planned turn) and one car of
-    highway-env's on the priority road from the east, going straight across."""
-    from highway_env.vehicle.behavior import IDMVehicle
-
-    raw = {"name": "crossing", "model": "traffic", "duration": 12.0,
+def intersection_scene(name: str, others, duration: float = 12.0):
+    """intersection-v0 holding only the ego (its own start and planned turn) and the vehicles
+    ``others(road)`` makes, placed after every reset."""
+    raw = {"name": name, "model": "traffic", "duration": duration,
            "world": {"env": "intersection-v0", "env_config": {"initial_vehicle_count": 0, "spawn_probability": 0.0},
                      "lane_width": 4.0}}
     scenario = scenario_from_dict(raw)
@@ -170,13 +168,25 @@ def crossing_scene(car_longitudinal: float, seed: int = 0):
     def reset_with_scene(s):
         reset(s)
         road = world.base.road
-        car = IDMVehicle.make_on_lane(road, ("o1", "ir1", 0), longitudinal=car_longitudinal, speed=9.0)
-        car.plan_route_to("o3")
-        road.vehicles[:] = [world.ego, car]
+        road.vehicles[:] = [world.ego, *others(road)]
         return world._observe()
 
     world.reset = reset_with_scene
     return scenario, world
+
+
+def crossing_car(road, longitudinal: float, speed: float):
+    """highway-env's IDM car on the priority road from the west, going straight across."""
+    from highway_env.vehicle.behavior import IDMVehicle
+
+    car = IDMVehicle.make_on_lane(road, ("o1", "ir1", 0), longitudinal=longitudinal, speed=speed)
+    car.plan_route_to("o3")
+    return car
+
+
+def crossing_scene(car_longitudinal: float, seed: int = 0):
+    """The ego and one car on the priority road, going straight across."""
+    return intersection_scene("crossing", lambda road: [crossing_car(road, car_longitudinal, 9.0)])
 
 
 def test_intersection_the_ego_waits_before_the_box_for_a_crossing_car_then_goes():
@@ -201,23 +211,12 @@ def test_intersection_the_ego_waits_before_the_box_for_a_crossing_car_then_goes(
 
 
 def corner_scene(truck: bool, car_longitudinal: float | None = None, duration: float = 9.0):
-    """intersection-v0 with no traffic of its own: the ego's left turn (its planned route), a 12 m
-    truck standing in the south arm's outgoing lane at the corner, which hides the west arm's
-    incoming lane from the approaching ego, and optionally an IDM car of highway-env's on that
-    lane, going straight across."""
-    from highway_env.vehicle.behavior import IDMVehicle
+    """The ego's left turn (its planned route), a 12 m truck standing in the south arm's outgoing
+    lane at the corner, which hides the west arm's incoming lane from the approaching ego, and
+    optionally a car on that lane going straight across."""
 
-    raw = {"name": "corner", "model": "traffic", "duration": duration,
-           "world": {"env": "intersection-v0", "env_config": {"initial_vehicle_count": 0, "spawn_probability": 0.0},
-                     "lane_width": 4.0}}
-    scenario = scenario_from_dict(raw)
-    world = make_world(scenario)
-    reset = world.reset
-
-    def reset_with_scene(s):
-        reset(s)
-        road = world.base.road
-        vehicles = [world.ego]
+    def others(road):
+        vehicles = []
         if truck:
             index = ("il0", "o0", 0)
             lane = road.network.get_lane(index)
@@ -226,14 +225,10 @@ def corner_scene(truck: bool, car_longitudinal: float | None = None, duration: f
             body.route, body.lane_index, body.lane = [index], index, lane  # (intersection-v0 clears cars without a route)
             vehicles.append(body)
         if car_longitudinal is not None:
-            car = IDMVehicle.make_on_lane(road, ("o1", "ir1", 0), longitudinal=car_longitudinal, speed=10.0)
-            car.plan_route_to("o3")
-            vehicles.append(car)
-        road.vehicles[:] = vehicles
-        return world._observe()
+            vehicles.append(crossing_car(road, car_longitudinal, 10.0))
+        return vehicles
 
-    world.reset = reset_with_scene
-    return scenario, world
+    return intersection_scene("corner", others, duration)
 
 
 def _through_the_corner(truck: bool, car_longitudinal: float | None = None, duration: float = 9.0):

@@ -260,15 +260,21 @@ def _start_x(scenario: Scenario, first_lane, x_range: tuple[float, float], key: 
     return x0 + ego.depart_pos * (x1 - x0) / length - EGO_LENGTH / 2.0  # lane positions scale with its shape
 
 
-def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: list, key: str, where) -> EgoRoute:
-    """The ego's route in its lane frame (a route not along SUMO's x): the edges connect for
-    passenger cars, the first lane of the frame is world.lane_width wide, and the ego starts on it."""
+def check_passenger_route(edges: list, where) -> None:
+    """Every edge has a lane passenger cars may use, and a connection between such lanes leads on
+    (``where(i)``: the file and key naming edge i, for the one-line error)."""
     for i, edge in enumerate(edges):
         if not passenger_lanes(edge):
             raise ScenarioError(*where(i), "edges with a lane passenger cars may use", edge.getID())
         if i and not passenger_connections(edges[i - 1], edge):
             raise ScenarioError(*where(i), f"an edge the network connects from {edges[i - 1].getID()!r} for "
                                 "passenger cars", edge.getID())
+
+
+def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: list, key: str, where) -> EgoRoute:
+    """The ego's route in its lane frame (a route not along SUMO's x): the edges connect for
+    passenger cars, the first lane of the frame is world.lane_width wide, and the ego starts on it."""
+    check_passenger_route(edges, where)
     framed = read_net(files.net, internal=True)
     route = build_route(framed, ids)
     first = route.pieces[0]

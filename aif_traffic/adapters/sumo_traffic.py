@@ -42,10 +42,9 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
-from aif_traffic.adapters.sumo_net import RoadFrame, find_config, read_net, route_edges, route_ids
+from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
-from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_curvature, lanes_beside,
-                                             passenger_connections, passenger_lanes)
+from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_curvature, lanes_beside
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_point_mass
 from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
@@ -86,16 +85,6 @@ class TrafficSetup:
     options: tuple[ParsedOption, ...] = ()  # world.sumo_options, checked
 
 
-def _check_passenger_route(edges: list, where) -> None:
-    """Every edge has a lane passenger cars may use, and a connection between such lanes leads on."""
-    for i, edge in enumerate(edges):
-        if not passenger_lanes(edge):
-            raise ScenarioError(*where(i), "edges with a lane passenger cars may use", edge.getID())
-        if i and not passenger_connections(edges[i - 1], edge):
-            raise ScenarioError(*where(i), f"an edge the network connects from {edges[i - 1].getID()!r} for "
-                                "passenger cars", edge.getID())
-
-
 def _start(scenario: Scenario, net, route: SumoRoute, key: str) -> tuple[float, float, str]:
     """The ego's centre (s, r) at the start [m] and a warning ("" none): its front bumper at
     ``ego.depart_pos`` along the first edge (SUMO's departPos; default its length, SUMO's "base"),
@@ -126,7 +115,7 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     net = read_net(files.net, internal=True)
     ids, key, where = route_ids(scenario, files)
     edges = route_edges(net, ids, where)
-    _check_passenger_route(edges, where)
+    check_passenger_route(edges, where)
     route = build_route(net, ids)
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed

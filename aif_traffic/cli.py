@@ -46,28 +46,26 @@ def _int_in(lo: int, hi: int, what: str):
     return parse
 
 
-def _positive_float(what: str):
+def _finite_float(not_a_number: str, out_of_range: str, ok):
+    """An argparse type: a finite number for which ``ok(value)`` holds; the one-line errors say
+    ``expected <not_a_number>`` or ``expected <out_of_range>``."""
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"expected {what}, a number > 0, got {text!r}") from None
-        if not (math.isfinite(value) and value > 0.0):
-            raise argparse.ArgumentTypeError(f"expected {what}, a finite number > 0, got {text!r}")
+            raise argparse.ArgumentTypeError(f"expected {not_a_number}, got {text!r}") from None
+        if not (math.isfinite(value) and ok(value)):
+            raise argparse.ArgumentTypeError(f"expected {out_of_range}, got {text!r}")
         return value
     return parse
+
+
+def _positive_float(what: str):
+    return _finite_float(f"{what}, a number > 0", f"{what}, a finite number > 0", lambda v: v > 0.0)
 
 
 def _time_s(what: str):
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a time in seconds for {what}, got {text!r}") from None
-        if not (math.isfinite(value) and value >= 0.0):
-            raise argparse.ArgumentTypeError(f"expected a time in seconds >= 0 for {what}, got {text!r}")
-        return value
-    return parse
+    return _finite_float(f"a time in seconds for {what}", f"a time in seconds >= 0 for {what}", lambda v: v >= 0.0)
 
 
 SEED = _int_in(0, MAX_SEED, "a seed")

@@ -177,6 +177,7 @@ def cmd_epistemic_map(args) -> int:
     from aif_traffic import plots
     from aif_traffic.affordance import epistemic_affordance
 
+    fmt = _figure_format(args.out, args.format)
     scenario = load_scenario(args.scenario, args.set)
     if scenario.model != "occlusion":
         raise ScenarioError(scenario.source, "model", "an occlusion (Scenario 1) scenario for the epistemic map",
@@ -188,10 +189,10 @@ def cmd_epistemic_map(args) -> int:
                             f"last site or occluder ({far - scenario.ego.x:.1f} m)", args.step)
     if far < scenario.ego.x:
         raise ScenarioError(scenario.source, "world", "an occluder or a site ahead of the ego's start for the map")
-    out = args.out or f"{scenario.name}_epistemic_map.png"
+    out = args.out or f"{scenario.name}_epistemic_map.{fmt}"
     _writable_file(out, "--out")
     amap = epistemic_affordance(scenario, np.arange(scenario.ego.x, far + 0.01, args.step), np.linspace(-half, half, 25))
-    print(plots.plot_affordance(amap, scenario, out))
+    print(plots.plot_affordance(amap, scenario, out, args.dpi))
     low, high = (round(float(v), 2) + 0.0 for v in (amap.value.min(), amap.value.max()))  # no "-0.00"
     print(f"  epistemic value per observation: min {low:.2f}, max {high:.2f} nats "
           f"({amap.estimator}); gap {amap.value.max() - amap.value.min():.2f}")
@@ -435,9 +436,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     q = sub.add_parser("epistemic-map", help="the paper's Fig. 7: epistemic value over ego positions")
     q.add_argument("scenario", help="an occlusion (Scenario 1) scenario file or shipped name")
-    q.add_argument("--out", default=None, help="image file (default: <scenario>_epistemic_map.png)")
+    q.add_argument("--out", default=None, help="the figure file, .png, .pdf or .svg (default: "
+                   "<scenario>_epistemic_map with --format's suffix)")
     q.add_argument("--step", type=_positive_float("a grid spacing [m]"), default=0.5, help="grid spacing along x [m]")
     add_set(q)
+    add_figure_options(q, "png, or --out's suffix")
     q.set_defaults(func=cmd_epistemic_map)
 
     q = sub.add_parser("reproduce", help="the paper's simulations, figures and metric tables")

@@ -71,12 +71,18 @@ def run_label(csv_path: str | Path) -> str:
         return f"{parts[-3]} {path.stem}" if len(parts) >= 3 and path.stem.startswith("seed") else path.stem
 
 
-def _unique_legend(ax_or_fig, axes, **kwargs):
-    """One legend entry per label over ``axes`` (repeated marks share one entry)."""
+def _legend_handles(axes) -> dict[str, object]:
+    """{label: the first handle drawn with it} over ``axes``, in drawing order."""
     handles: dict[str, object] = {}
     for ax in axes:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
+    return handles
+
+
+def _unique_legend(ax_or_fig, axes, **kwargs):
+    """One legend entry per label over ``axes`` (repeated marks share one entry)."""
+    handles = _legend_handles(axes)
     return ax_or_fig.legend(list(handles.values()), list(handles), **kwargs)
 
 
@@ -202,12 +208,18 @@ def draw_layout(ax, scenario: Scenario) -> None:
 def affordance_figure(amap: AffordanceMap, scenario: Scenario, width: float = 8.0):
     """Fig. 7: ego positions coloured by the epistemic value of what they would observe, with the
     lane, the occluders and the sites.  y is drawn :data:`MAP_Y_STRETCH` times the scale of x; the
-    figure is sized to the map (``width`` [in] wide), the colour bar exactly as tall as it."""
+    figure is sized to the map (``width`` [in] wide), the colour bar exactly as tall as it.  The x
+    range covers the map's cells and every occluder and site (a coarse grid of one or two
+    positions still shows the layout and stays a strip, not a tower)."""
     dx = float(amap.xs[1] - amap.xs[0]) if len(amap.xs) > 1 else 0.5
     corners = geometry.box_corners(geometry.boxes_array([o.box() for o in scenario.world.occluders]))
+    sites = scenario.world.pedestrian_sites
     marks = [float(amap.ys.min()), float(amap.ys.max())] + [float(c[1]) for box in corners for c in box] + [
-        s.y for s in scenario.world.pedestrian_sites]
-    (x0, x1), (y0, y1) = (amap.xs[0] - dx / 2.0, amap.xs[-1] + dx / 2.0), (min(marks) - 0.5, max(marks) + 0.5)
+        s.y for s in sites]
+    layout_x = [float(c[0]) for box in corners for c in box] + [s.x for s in sites]
+    x0 = min([float(amap.xs[0])] + layout_x) - dx / 2.0
+    x1 = max([float(amap.xs[-1])] + layout_x) + dx / 2.0
+    y0, y1 = min(marks) - 0.5, max(marks) + 0.5
     height = width * MAP_Y_STRETCH * (y1 - y0) / (x1 - x0)  # [in]
     fw, fh = width + 2.0, height + 1.6  # margins [in]: 0.9 left, 1.1 right (colour bar); 1.1 below, 0.5 above
     fig = plt.figure(figsize=(fw, fh))
@@ -234,24 +246,61 @@ def plot_affordance(amap: AffordanceMap, scenario: Scenario, out: str | Path, dp
 
 TIMESHARING_PANELS = (("speed", "V [m/s]"), ("ax", "A [m/s²]"), ("heading", "θ [rad]"), ("steering", "δ [rad]"),
                       ("y", "y [m] (+ left)"), ("gaze", "gaze (1 on road)"), ("y_std", "σ(b_y) [m]"))
+# Fig. 8's series that rise and collapse with each glance (name: legend name): the first run drawn over the band too
+GLANCE_LOCKED = {"y_std": "σ(b_y)"}
 
 
-def timesharing_figure(runs: Sequence[tuple[str, Sequence[dict]]], title: str = ""):
-    """Fig. 8 (and 11's time series): V, A, θ, δ, y, gaze and the belief's lateral std over time,
-    one colour and line style per run."""
-    fig, axes = plt.subplots(len(TIMESHARING_PANELS), 1, figsize=(8, 1.45 * len(TIMESHARING_PANELS)), sharex=True)
-    for k, (label, rows) in enumerate(runs):
-        t = _col(rows, "t")
+def seeds_caption(counts: Sequence[int], first: str) -> str:
+    """What the lines and bands of Figs 8 and 12 are, for their titles: ``counts`` runs (seeds) per
+    condition, ``first`` the run whose glances are drawn ("" with one run per condition: no band)."""
+    if max(counts, default=1) <= 1:
+        return ""
+    n = f"{min(counts)}" if min(counts) == max(counts) else f"{min(counts)}-{max(counts)}"
+    return f"lines: mean of {n} seeds, shaded: their min-max; glances: {first}"
+
+
+def _condition_legend(fig, axes, conditions: Sequence[str], **kwargs):
+    """One legend entry per label over ``axes``, grouped by condition (labels starting ``<condition>``),
+    one column per condition."""
+    handles = _legend_handles(axes)
+    ordered = [lab for c in conditions for lab in handles if lab.startswith(c)]
+    ordered += [lab for lab in handles if lab not in ordered]
+    return fig.legend([handles[lab] for lab in ordered], ordered, ncol=len(conditions), **kwargs)
+
+
+def timesharing_figure(conditions: Sequence[tuple[str, Sequence[Sequence[dict]]]], title: str = "",
+                       first: str = "seed 0"):
+    """Fig. 8: V, A, θ, δ, y, gaze and the belief's lateral std over time, one colour and line style
+    per condition.
+
+    conditions: (label, one run (rows of a trajectory CSV) per seed) each.  The continuous series
+    are drawn as the mean over the seeds with their min-max band; the gaze is the first run's
+    (``first`` names it: a mean over seeds would blur the glances, which fall at different times),
+    and σ(b_y), which rises while the eyes are off the road and collapses at each glance back, is
+    the first run's too, over the band.
+    """
+    fig, axes = plt.subplots(len(TIMESHARING_PANELS), 1, figsize=(8, 1.45 * len(TIMESHARING_PANELS) + 0.8),
+                             sharex=True, layout="constrained")
+    for k, (label, seeds) in enumerate(conditions):
+        style = _style(k)
+        rows0, several = seeds[0], len(seeds) > 1
         for ax, (name, _) in zip(axes, TIMESHARING_PANELS):
-            style = {"drawstyle": "steps-post"} if name == "gaze" else {}
-            ax.plot(t, _col(rows, name), label=label, lw=1.2, **_style(k), **style)
+            if name == "gaze":
+                ax.plot(_col(rows0, "t"), _col(rows0, name), label=f"{label}: gaze, {first}" if several else label,
+                        lw=1.2, drawstyle="steps-post", **style)
+                continue
+            t, v = _seed_matrix(seeds, name)
+            _band(ax, t, v, label, lw=1.2, **style)
+            if name in GLANCE_LOCKED and several:
+                ax.plot(_col(rows0, "t"), _col(rows0, name), lw=0.8, color=style["color"], ls=":",
+                        label=f"{label}: {GLANCE_LOCKED[name]}, {first}")
     for ax, (_, ylabel) in zip(axes, TIMESHARING_PANELS):
         ax.set_ylabel(ylabel, fontsize=8)
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(title or "Time sharing runs")
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
-    _unique_legend(fig, axes[:1], fontsize=8, loc="upper center", bbox_to_anchor=(0.5, 0.97), ncol=len(runs))
+    caption = seeds_caption([len(s) for _, s in conditions], first)
+    fig.suptitle((title or "Time sharing runs") + (f"\n({caption})" if caption else ""), fontsize=11)
+    _condition_legend(fig, axes, [label for label, _ in conditions], fontsize=7, loc="outside lower center")
     return fig
 
 
@@ -307,30 +356,42 @@ def tradeoff_figure(tradeoffs, title: str = ""):
     return fig
 
 
-def value_decomposition_figure(runs: Sequence[tuple[str, Sequence[dict]]], last: float = 15.0, title: str = ""):
-    """Fig. 12: gaze (each on-road step marked), pragmatic and epistemic value of the selected
-    policy over the last ``last`` seconds of each run."""
-    fig, axes = plt.subplots(3, len(runs), figsize=(5.5 * len(runs), 6.6), sharex="col", squeeze=False)
-    for col, (label, rows) in enumerate(runs):
-        t = _col(rows, "t")
-        keep = t >= t[-1] - last
-        gaze = _col(rows, "gaze")
+def value_decomposition_figure(conditions: Sequence[tuple[str, Sequence[Sequence[dict]]]], last: float = 15.0,
+                               title: str = "", first: str = "seed 0"):
+    """Fig. 12: gaze, pragmatic and epistemic value of the selected policy over the last ``last``
+    seconds, one column per condition.
+
+    conditions: (label, one run (rows of a trajectory CSV) per seed) each.  The gaze row is the
+    first run's (``first`` names it), each on-road step marked; the values are the mean over the
+    seeds with their min-max band.
+    """
+    fig, axes = plt.subplots(3, len(conditions), figsize=(5.5 * len(conditions), 6.9), sharex="col", squeeze=False)
+    for col, (label, seeds) in enumerate(conditions):
+        rows0, several = seeds[0], len(seeds) > 1
+        whose = f"{first}: " if several else ""
+        t0, gaze = _col(rows0, "t"), _col(rows0, "gaze")
+        t_end = max(float(_col(rows, "t")[-1]) for rows in seeds)
+        keep = t0 >= t_end - last
         ax = axes[0, col]
-        ax.step(t[keep], gaze[keep], where="post", color=PALETTE[0], label="gaze (0 off road, 1 on road)")
+        ax.step(t0[keep], gaze[keep], where="post", color=PALETTE[0], label=f"{whose}gaze (0 off road, 1 on road)")
         on = keep & (gaze > 0.5)
-        ax.plot(t[on], gaze[on], "o", color=PALETTE[2], ms=4, ls="none", label="on-road glance step (gaze = 1)")
+        ax.plot(t0[on], gaze[on], "o", color=PALETTE[2], ms=4, ls="none",
+                label=f"{whose}on-road glance step (gaze = 1)")
         ax.set_title(label)
         ax.set_ylabel("gaze (1 on road)")
         ax.set_ylim(-0.1, 1.45)
-        axes[1, col].plot(t[keep], _col(rows, "pragmatic")[keep], label="pragmatic value", **_style(0))
-        axes[1, col].set_ylabel("pragmatic value [nats]")
-        axes[2, col].plot(t[keep], _col(rows, "epistemic")[keep], label="epistemic value", **_style(1))
-        axes[2, col].set_ylabel("epistemic value [nats]")
+        for row, (name, k) in enumerate((("pragmatic", 0), ("epistemic", 1)), start=1):
+            t, v = _seed_matrix(seeds, name)
+            window = t >= t_end - last
+            _band(axes[row, col], t[window], v[:, window], f"{name} value", **_style(k))
+            axes[row, col].set_ylabel(f"{name} value [nats]")
         axes[2, col].set_xlabel("time [s]")
         for ax in axes[:, col]:
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7, loc="upper right")
-    fig.suptitle(title or f"Gaze and the selected policy's value, last {last:g} s")
+    caption = seeds_caption([len(s) for _, s in conditions], first)
+    fig.suptitle((title or f"Gaze and the selected policy's value, last {last:g} s")
+                 + (f"\n({caption})" if caption else ""), fontsize=11)
     fig.tight_layout()
     return fig
 

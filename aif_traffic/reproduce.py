@@ -127,20 +127,20 @@ def scenario1_figures(runs: dict, scenario_dir: Path) -> dict[str, object]:
 
 
 def scenario2_figures(runs: dict, scenario_dir: Path, quick: bool) -> dict[str, object]:
-    """Figs 8-14 as matplotlib figures, by file stem.  Figs 8 and 12 show one run each (seed 0:
-    a mean over seeds would blur the glances, which fall at different times); Figs 9, 11, 13 and
-    14 pool every seed."""
+    """Figs 8-14 as matplotlib figures, by file stem.  Figs 8 and 12 draw every seed that ran (the
+    mean and the min-max band) and the glances of the first seed (a mean over seeds would blur the
+    glances, which fall at different times); Figs 9, 11, 13 and 14 pool every seed."""
     from aif_traffic import plots
     from aif_traffic.tradeoff import tradeoffs
 
     reversals = ("steering_reversals", "steering reversals [steps per run]")
-    first = {sim: io.read_csv(runs[sim][0][1])[1] for sim in SCENARIO_2}
-    seed0 = {sim: runs[sim][0][0] for sim in SCENARIO_2}
+    seeds = {sim: _seed_rows(runs[sim]) for sim in ("baseline", "vts", "narrow")}
+    first = f"seed {runs['vts'][0][0]}"  # every sim runs the same seeds
     metrics = {sim: [r[2] for r in runs[sim]] for sim in SCENARIO_2}
     figures = {
         "fig8_sim2a": plots.timesharing_figure(
-            [(f"baseline (gaze 0), seed {seed0['baseline']}", first["baseline"]),
-             (f"VTS (gaze -7), seed {seed0['vts']}", first["vts"])], "Sim 2a: baseline vs visual time sharing"),
+            [("baseline (gaze 0)", seeds["baseline"]), ("VTS (gaze -7)", seeds["vts"])],
+            "Sim 2a: baseline vs visual time sharing", first=first),
         "fig9_sim2a_metrics": plots.metric_groups_figure(
             {"baseline": metrics["baseline"], "VTS": metrics["vts"]},
             [("mean_speed", "mean speed [m/s]"), ("sdlp", "SDLP [m]"), reversals],
@@ -153,9 +153,8 @@ def scenario2_figures(runs: dict, scenario_dir: Path, quick: bool) -> dict[str, 
              ("mean_offroad_glance", "mean off-road glance [s]"), ("offroad_glances", "off-road glances [1/min]")],
             "Sim 2b: lane width"),
         "fig12_value_decomposition": plots.value_decomposition_figure(
-            [(f"wide (3 m), seed {seed0['vts']}", first["vts"]),
-             (f"narrow (2.5 m), seed {seed0['narrow']}", first["narrow"])],
-            title="Sim 2b: gaze and the selected policy's pragmatic and epistemic value, last 15 s"),
+            [("wide (3 m)", seeds["vts"]), ("narrow (2.5 m)", seeds["narrow"])],
+            title="Sim 2b: gaze and the selected policy's pragmatic and epistemic value, last 15 s", first=first),
     }
     gaze, sds = HEATMAP_GAZE[quick], HEATMAP_SPEED_STD[quick]
     cells = [[runs[f"heatmap/gaze{g:g}_speedstd{sd:g}"] for sd in sds] for g in gaze]

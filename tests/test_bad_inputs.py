@@ -166,6 +166,8 @@ OPTIONS = [
     ("map_step_tiny", lambda d: ["epistemic-map", OCC, "--step", "1e-9"], "--step"),
     ("map_scenario_2", lambda d: ["epistemic-map", "timesharing_vts"], "model"),
     ("map_out_a_folder", lambda d: ["epistemic-map", OCC, "--out", str(d)], "--out"),
+    ("map_out_not_a_figure", lambda d: ["epistemic-map", OCC, "--out", str(d / "m.jpg")], "--out"),
+    ("map_dpi_zero", lambda d: ["epistemic-map", OCC, "--dpi", "0"], "--dpi"),
     ("animate_fps_zero", lambda d: ["animate", "run.csv", "--fps", "0"], "--fps"),
     ("animate_fps_negative", lambda d: ["animate", "run.csv", "--fps", "-5"], "--fps"),
     ("animate_fps_word", lambda d: ["animate", "run.csv", "--fps", "fast"], "--fps"),

@@ -40,6 +40,31 @@ def test_plot_and_epistemic_map(tmp_path, scenarios_dir, capsys):
     assert "gap 12." in out  # the KDE's ~12.7 nats between positions below and beyond the line of sight
 
 
+def _png_size(path) -> tuple[int, int]:
+    """(width, height) [px] from a PNG's IHDR chunk."""
+    head = path.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+
+
+def test_epistemic_map_writes_the_format_and_dpi_asked(tmp_path, scenarios_dir, capsys, monkeypatch):
+    occ, coarse = str(scenarios_dir / "occlusion_1c.toml"), ["--step", "100"]  # one x position: the smallest map
+    monkeypatch.chdir(tmp_path)
+    assert main(["epistemic-map", occ, *coarse, "--format", "pdf"]) == 0  # the default name takes --format's suffix
+    assert (tmp_path / "occlusion_1c_epistemic_map.pdf").read_bytes()[:4] == b"%PDF"
+    assert main(["epistemic-map", occ, *coarse, "--out", str(tmp_path / "m.svg")]) == 0  # the format from --out
+    assert (tmp_path / "m.svg").read_bytes()[:5] == b"<?xml"
+    for dpi in (60, 120):
+        assert main(["epistemic-map", occ, *coarse, "--dpi", str(dpi), "--out", str(tmp_path / f"m{dpi}.png")]) == 0
+    (w1, h1), (w2, h2) = _png_size(tmp_path / "m60.png"), _png_size(tmp_path / "m120.png")
+    assert 300 < w1 < 1000 and h1 < w1  # a strip with the layout in it, not a tower one cell wide
+    assert abs(w2 - 2 * w1) <= 4 and abs(h2 - 2 * h1) <= 4
+    capsys.readouterr()
+    assert main(["epistemic-map", occ, *coarse, "--format", "pdf", "--out", str(tmp_path / "x.svg")]) == 2
+    assert "--format: expected the format of --out (svg), got 'pdf'" in capsys.readouterr().err
+    assert not (tmp_path / "x.svg").exists()
+
+
 def test_epistemic_map_is_high_only_beyond_the_line_of_sight(scenarios_dir):
     from aif_traffic.affordance import epistemic_affordance
     from aif_traffic.scenario import load_scenario

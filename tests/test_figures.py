@@ -194,6 +194,52 @@ def test_figs_3_to_6_draw_the_mean_and_min_max_band_of_every_seed(made_up_runs, 
     assert labels == ["1c, mean of 3 seeds", "1d, mean of 3 seeds", "1d, min-max of 3 seeds"]  # 1d named, 1c grey
 
 
+def _band_range(ax, label: str) -> tuple[float, float]:
+    band = next(c for c in ax.collections if c.get_label() == label)
+    ys = np.concatenate([p.vertices[:, 1] for p in band.get_paths()])
+    return ys.min(), ys.max()
+
+
+def _line(ax, label: str):
+    return next(line for line in ax.get_lines() if line.get_label() == label)
+
+
+def test_figs_8_and_12_draw_the_band_of_every_seed_and_the_glances_of_seed_0(made_up_runs, figures):
+    seeds = {sim: [io.read_csv(csv)[1] for _, csv, _ in made_up_runs[sim]] for sim in ("vts", "narrow")}
+    fig8 = figures["fig8_sim2a"]
+    panel = {name: ax for (name, _), ax in zip(plots.TIMESHARING_PANELS, fig8.axes)}
+    ys = np.array([[r["y"] for r in rows] for rows in seeds["vts"]])
+    assert np.allclose(_line(panel["y"], "VTS (gaze -7), mean of 3 seeds").get_ydata(), ys.mean(axis=0))
+    assert _band_range(panel["y"], "VTS (gaze -7), min-max of 3 seeds") == pytest.approx((ys.min(), ys.max()))
+    gaze = _line(panel["gaze"], "VTS (gaze -7): gaze, seed 0")
+    assert gaze.get_ydata().tolist() == [r["gaze"] for r in seeds["vts"][0]] and not panel["gaze"].collections
+    legend = {t.get_text() for t in fig8.legends[0].get_texts()}
+    assert {"VTS (gaze -7), min-max of 3 seeds", "VTS (gaze -7): gaze, seed 0",
+            "VTS (gaze -7): σ(b_y), seed 0"} <= legend
+    assert "lines: mean of 3 seeds, shaded: their min-max; glances: seed 0" in fig8.get_suptitle()
+
+    fig12 = figures["fig12_value_decomposition"]
+    gaze_ax, pragmatic_ax = fig12.axes[1], fig12.axes[3]  # 3 rows x 2 columns, row by row: the narrow column
+    t = np.array([r["t"] for r in seeds["narrow"][0]])
+    last = t >= t[-1] - 15.0
+    pragmatic = np.array([[r["pragmatic"] for r in rows] for rows in seeds["narrow"]])[:, last]
+    assert np.allclose(_line(pragmatic_ax, "pragmatic value, mean of 3 seeds").get_ydata(), pragmatic.mean(axis=0))
+    assert _band_range(pragmatic_ax, "pragmatic value, min-max of 3 seeds") == pytest.approx(
+        (pragmatic.min(), pragmatic.max()))
+    on = _line(gaze_ax, "seed 0: on-road glance step (gaze = 1)")
+    glances = [r["t"] for r in seeds["narrow"][0] if r["gaze"] > 0.5 and r["t"] >= t[-1] - 15.0]
+    assert on.get_xdata().tolist() == pytest.approx(glances) and glances
+    assert "shaded: their min-max" in fig12.get_suptitle()
+
+
+def test_figs_8_and_12_of_one_seed_draw_that_run_without_a_band():
+    runs = [("a", [_rows(0, 151)]), ("b", [_rows(1, 151)])]
+    for fig in (plots.timesharing_figure(runs, "one seed each"), plots.value_decomposition_figure(runs, title="one")):
+        assert figure_problems(fig) == []
+        assert not [c for ax in fig.axes for c in ax.collections] and "\n" not in fig.get_suptitle()
+        plt.close(fig)
+
+
 def test_error_bars_of_figs_9_and_11_are_the_95_ci_of_the_mean(made_up_runs, figures):
     fig = figures["fig9_sim2a_metrics"]
     ax = fig.axes[0]  # mean speed: baseline, VTS

@@ -93,14 +93,13 @@ TIMESHARING = ModelKind(
     sumo="aif_traffic.adapters.sumo:SumoGazeWorld",
     metrics="aif_traffic.metrics:timesharing_metrics",
     estimators=("gaussian", "kde"),
-    # the shipped timesharing_*.toml planner: a file of this kind that sets only the model, the lane
-    # width and the gaze preference drives exactly like timesharing_vts.toml minus what it sets
-    # and the paper's glance forms (exact looks, lane keeping at on-road steps, rollout spread): the glance
-    # time course of profile = "glance" is not yet the default — with it a minimal file left its lane
-    # (seed 0) and some off-road glances lasted 6-13 s (docs/calibration.md)
-    defaults={"planner": {"particles": 32, "epistemic": "gaussian", "lateral_prediction": "rollouts"},
-              "world": {"steering_noise": 0.001, "glance_noise": [0.0, 0.0]},
-              "preferences": {"lane_keeping_scored": "observations"}},
+    # a file of this kind that sets only the model, the lane width and the gaze preference drives exactly
+    # like timesharing_glance.toml minus what it sets: the glance time course, task-driven (issue 15:
+    # docs/calibration.md, "Scenario 2: the task-driven glance"); profile = "paper" gives the paper's forms
+    defaults={"planner": {"particles": 32, "epistemic": "gaussian", "lateral_prediction": "belief"},
+              "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005]},
+              "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
+                              "steering_rate": {"mean": 0.0, "std": 0.015}}},
     state_dims=(9, 0),
     observation_dims=(2, 0),
     view="lane_belief",

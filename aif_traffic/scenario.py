@@ -224,7 +224,12 @@ class Preferences:
     acceleration: GaussianPreference = spec(factory=lambda: GaussianPreference(0.0, 0.5))
     steering_rate: GaussianPreference = spec(factory=lambda: GaussianPreference(0.0, 0.005))
     gaze_on_road: float = spec(-7.0, lo=-1000.0, hi=0.0, doc="log P(on-road glance); 0 = never look away")
-    lane_keeping: Literal["triangular"] = spec("triangular")
+    lane_keeping: Literal["triangular", "gaussian"] = spec("triangular", doc="timesharing: the preferred lateral "
+                                                          "position: triangular over the lane (Table 4) or a Gaussian "
+                                                          "about its centre whose std is lane_keeping_spread times the "
+                                                          "lane's local width (a narrower lane is kept more tightly)")
+    lane_keeping_spread: float = spec(0.125, lo=0.0, lo_open=True, hi=1.0, doc="timesharing, lane_keeping = "
+                                      "\"gaussian\": the preferred lateral position's std as a share of the lane's width")
     safe_distance: float = spec(2.0, lo=0.0, lo_open=True, unit="m", doc="a pedestrian in the ego's path closer than "
                                 "this along the road is a conflict (measured as safe_distance_from says)")
     safe_distance_from: Literal["body", "centre"] = spec("body", doc="body: from the ego's front and rear bumpers "
@@ -439,6 +444,18 @@ def _convert(tp, value, meta: dict, source: str, key: str):
     raise TypeError(f"unsupported field type {tp!r}")
 
 
+def _with_default_keys(f: dataclasses.Field, value):
+    """A table given in part for a field whose default is a record (``preferences.steering_rate =
+    { std = 0.02 }``) keeps the default record's other keys."""
+    if not isinstance(value, dict) or f.default_factory is dataclasses.MISSING:
+        return value
+    base = f.default_factory()
+    if not dataclasses.is_dataclass(base):
+        return value
+    known = {g.name for g in dataclasses.fields(base) if not g.metadata.get("internal")}
+    return {**{k: v for k, v in dataclasses.asdict(base).items() if k in known}, **value}
+
+
 def _build(cls, data: dict, source: str, prefix: str = ""):
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
@@ -450,7 +467,7 @@ def _build(cls, data: dict, source: str, prefix: str = ""):
     for name, f in fields.items():
         key = prefix + name
         if name in data:
-            kwargs[name] = _convert(hints[name], data[name], dict(f.metadata), source, key)
+            kwargs[name] = _convert(hints[name], _with_default_keys(f, data[name]), dict(f.metadata), source, key)
         elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
             raise ScenarioError(source, key, _describe(hints[name]) + " (required key missing)")
     return cls(**kwargs)
@@ -658,13 +675,15 @@ PROFILES: dict[str, dict[str, dict[str, Any]]] = {
     "default": {},
     "paper": {
         "world": {"steering_noise": 0.001, "glance_noise": [0.0, 0.0]},
-        "preferences": {"conflict_cost": "event", "safe_distance_from": "centre", "lane_keeping_scored": "observations"},
+        "preferences": {"conflict_cost": "event", "safe_distance_from": "centre", "lane_keeping_scored": "observations",
+                        "lane_keeping": "triangular", "steering_rate": {"mean": 0.0, "std": 0.005}},
         "planner": {"candidates": False, "contingency": False, "lateral_prediction": "rollouts"},
     },
-    # the glance time course (issue 15, in progress): opt-in until its checks hold (docs/calibration.md)
+    # the time-sharing kind's own defaults since issue 15 (the name is kept for the files that set it)
     "glance": {
         "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005], "glance_acquisition": 0.5},
-        "preferences": {"lane_keeping_scored": "states"},
+        "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
+                        "steering_rate": {"mean": 0.0, "std": 0.015}},
         "planner": {"lateral_prediction": "belief"},
     },
 }

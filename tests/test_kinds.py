@@ -41,8 +41,8 @@ def test_the_scenario_format_knows_exactly_the_kinds():
 def test_a_minimal_time_sharing_file_drives_like_the_shipped_one():
     """The kind's defaults: a file that sets only the model, the lane width and the gaze
     preference gets the time-sharing planner (not Scenario 1's), so it writes the same CSV bytes
-    as timesharing_vts.toml at that duration."""
-    for profile, shipped_file in (("paper", "timesharing_vts.toml"), ("default", "timesharing_vts.toml"),
+    as timesharing_glance.toml at that duration (timesharing_vts.toml with the paper's profile)."""
+    for profile, shipped_file in (("paper", "timesharing_vts.toml"), ("default", "timesharing_glance.toml"),
                                   ("glance", "timesharing_glance.toml")):
         shipped = load_scenario(SCENARIOS / shipped_file, ["duration=6.0"])
         minimal = scenario_from_dict({"name": "mine", "model": "timesharing", "duration": 6.0, "profile": profile,

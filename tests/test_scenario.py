@@ -143,3 +143,10 @@ def test_lane_sections_round_trip_and_the_sumo_backend_refuses_them(scenarios_di
                           capture_output=True, text=True)
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1 and "world.lane_sections" in proc.stderr
     assert not list(tmp_path.glob("**/*.csv"))
+
+
+def test_a_preference_table_given_in_part_keeps_its_defaults_other_keys():
+    s = load_scenario("timesharing_glance", ["preferences.steering_rate.std=0.02"])
+    assert (s.preferences.steering_rate.mean, s.preferences.steering_rate.std) == (0.0, 0.02)
+    with pytest.raises(ScenarioError, match="preferences.steering_rate.std"):
+        load_scenario("timesharing_glance", ["preferences.steering_rate.std=-1"])

@@ -53,6 +53,10 @@ STATE_DIM = 9
 # probabilists' Gauss-Hermite nodes and weights: E f(μ + σ z), z ~ N(0, 1), to 1e-3 for the triangle
 _NODES, _NODE_WEIGHTS = np.polynomial.hermite_e.hermegauss(5)
 _NODE_WEIGHTS = _NODE_WEIGHTS / _NODE_WEIGHTS.sum()
+CENTRE_TIMES = (2.5, 4.0)
+SPEED_DROPS = (0.5, 1.0)  # [m/s] candidate slow-downs below the current speed  # [s] the centring candidates' settling times
+GAZE_LOOKS = (1, 2, 3, 5)  # candidate glances on the road [steps]
+GAZE_AWAYS = (3, 5, 7, 9)  # candidate glances away [steps]
 
 
 @dataclass(frozen=True)
@@ -91,6 +95,10 @@ class TimesharingModel:
         self.exact_look = max(w.glance_noise) == 0.0
         self.prediction = pl.lateral_prediction
         self.scored_always = pref.lane_keeping_scored == "states"
+        self.lane_shape = pref.lane_keeping
+        self.spread = pref.lane_keeping_spread
+        # the Gaussian's log normalisation, of world.lane_width's spread on every stretch (as the triangle's)
+        self.lane_keeping_constant = -float(np.log(2.0 * self.spread * self.half_width * np.sqrt(2.0 * np.pi)))
         self.preferences = TimesharingPreferences(
             speed=Gaussian(pref.speed.mean, pref.speed.std),
             acceleration=Gaussian(pref.acceleration.mean, pref.acceleration.std),
@@ -253,8 +261,12 @@ class TimesharingModel:
         return np.cumsum(along, axis=0)
 
     def lane_keeping(self, y: np.ndarray, half) -> np.ndarray:
-        """log P(y) of the triangular lane-keeping preference at lateral positions y [m] (any
-        shape), the lane's half width there ``half`` [m] (a float, or an array broadcasting with y).
+        """log P(y) of the lane-keeping preference at lateral positions y [m] (any shape), the
+        lane's half width there ``half`` [m] (a float, or an array broadcasting with y).
+
+        ``preferences.lane_keeping = "gaussian"``: N(0, s²) with s = ``lane_keeping_spread`` · W(x),
+        the local width (a narrow stretch is kept more tightly), its normalisation that of
+        ``world.lane_width`` everywhere.
 
         A lane of one width: Table 4's triangle on [-W/2, W/2].  With lane sections the triangle
         takes the local half width but keeps the constant log(2/W) of ``world.lane_width``: a
@@ -262,6 +274,10 @@ class TimesharingModel:
         normalised density would pay log(W/W_section) per step for being in a narrow section).
         """
         pref = self.preferences.lane_keeping
+        if self.lane_shape == "gaussian":
+            ft = y.dtype.type if y.dtype.kind == "f" else float
+            z = y / (ft(2.0 * self.spread) * half)
+            return ft(-0.5) * z * z + ft(self.lane_keeping_constant)
         if not self.sections:
             return pref.log_prob(y)
         ft = y.dtype.type if y.dtype.kind == "f" else float
@@ -269,6 +285,50 @@ class TimesharingModel:
         with np.errstate(divide="ignore"):
             logp = np.log(shape) + ft(np.log(2.0 / self.lane_width))
         return np.maximum(logp, ft(pref.outside))
+
+    def centre_profile(self, y0: float, heading0: float, steering0: float, speed: float, settle: float,
+                       horizon: int) -> np.ndarray:
+        """Steering rates (H,) [rad/s] that bring the lateral state (y0 [m], θ0, δ0 [rad]) to rest
+        on the lane's centre in ``settle`` seconds, then hold: the least-norm sequence (the fewest
+        Σ w², which is what the steering-rate preference scores) for the bicycle's step linearised at
+        the speed [m/s] (floored at 1): y' = y + v dt θ, θ' = θ + v dt / L δ, δ' = δ + w dt."""
+        v = max(float(speed), 1.0)
+        n = int(np.clip(round(settle / self.dt), 3, horizon))
+        a = np.array([[1.0, v * self.dt, 0.0], [0.0, 1.0, v * self.dt / WHEELBASE], [0.0, 0.0, 1.0]])
+        b = np.array([0.0, 0.0, self.dt])
+        powers = [np.eye(3)]
+        for _ in range(n):
+            powers.append(a @ powers[-1])
+        reach = np.stack([powers[n - 1 - k] @ b for k in range(n)], axis=1)  # (3, n): state at n per unit w_k
+        target = -powers[n] @ np.array([y0, heading0, steering0])
+        out = np.zeros(horizon)
+        out[:n] = reach.T @ np.linalg.solve(reach @ reach.T, target)
+        return out
+
+    def candidate_plans(self, particles: np.ndarray, branches: int, horizon: int) -> np.ndarray:
+        """Structured candidates (C, B, H, 3), a prior over policies (pymdp's habit): steering held, or
+        back to the lane centre from the belief's mean in each of CENTRE_TIMES
+        (:meth:`centre_profile`), with the speed held, returned towards the preferred one or eased off
+        by SPEED_DROPS, and
+        each gaze pattern: always on the road, always away, and time sharing in cycles of
+        GAZE_LOOKS steps on and GAZE_AWAYS steps away, starting with a look or with a glance away
+        (a plan that looks once and never again pays for the end of its horizon, which the next
+        decisions would look at anyway).  CEM refines from the best of them and of its own samples."""
+        mean = particles.mean(axis=0)
+        lateral = [np.zeros(horizon)] + [self.centre_profile(mean[Y], mean[TH], mean[DL], mean[V], t, horizon)
+                                         for t in CENTRE_TIMES]
+        v_pref = self.preferences.speed.mean
+        steps = np.arange(horizon)
+        lon = [np.zeros(horizon), np.full(horizon, np.clip((v_pref - mean[V]) / 2.0, -1.0, 1.0))]
+        lon += [np.where(steps * self.dt < 2.0, -drop / 2.0, 0.0) for drop in SPEED_DROPS]  # ease off over 2 s
+        gazes = [np.ones(horizon, dtype=bool), np.zeros(horizon, dtype=bool)]
+        for on in GAZE_LOOKS:  # time sharing: on for `on` steps, away for `away`, repeated, looking first or last
+            for away in GAZE_AWAYS:
+                cycle = steps % (on + away)
+                gazes += [cycle < on, cycle >= away]
+        out = [np.stack([a, w, g.astype(float)], axis=-1) for w in lateral for a in lon for g in gazes]
+        plans = np.clip(np.array(out), self.action_space.low, self.action_space.high)
+        return np.repeat(plans[:, None], branches, axis=1)
 
     def rollout(self, particles: np.ndarray, plans: np.ndarray, rng: np.random.Generator) -> Rollout:
         """The plans' consequences in the configured form: (P, D) particles, (M, H, 3) plans."""

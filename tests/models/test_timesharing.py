@@ -167,3 +167,43 @@ def test_looking_is_worth_more_ahead_of_and_in_the_narrow_stretch(scenarios_dir)
     assert advantage[40.0] < 0.0 and advantage[250.0] < 0.0
     assert advantage[90.0] > advantage[40.0] + 10.0
     assert advantage[130.0] > 0.0
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_the_centring_candidate_brings_the_bicycle_back_to_the_lane_centre(model, sign):
+    """centre_profile's steering rates, integrated by the world's bicycle, end near y = 0 and
+    straight; an offset to the other side gives the mirrored steering."""
+    y0, th0, dl0 = sign * 0.6, sign * 0.01, sign * 0.002
+    rates = model.centre_profile(y0, th0, dl0, 10.0, 2.5, 20)
+    assert np.sign(rates[:3].mean()) == -sign  # steers back towards the centre first
+    np.testing.assert_allclose(model.centre_profile(-y0, -th0, -dl0, 10.0, 2.5, 20), -rates, atol=1e-12)
+    x, y, th, dl, v = 0.0, y0, th0, dl0, 10.0
+    for w in rates:
+        x, y, th, dl, v, _ = step_bicycle(x, y, th, dl, v, 0.0, w, 0.0, model.dt)
+    assert abs(y) < 0.05 and abs(th) < 0.005 and abs(dl) < 1e-3
+
+
+def test_time_sharing_candidates_are_gaze_patterns_over_centring_and_holding(scenarios_dir):
+    """The candidates: steering held or centring, speed held or back to the preferred one, and
+    gaze patterns that look now or later (a one-step peek, always on, always away among them)."""
+    m = TimesharingModel(load_scenario(scenarios_dir / "timesharing_glance.toml"))
+    p = m.initial_particles(32, np.random.default_rng(0))
+    p[:, Y] = 0.5
+    c = m.candidate_plans(p, 1, 20)
+    assert c.shape[1:] == (1, 20, 3)
+    gaze = c[:, 0, :, 2]
+    assert {tuple(g) for g in gaze} >= {(1.0,) * 20, (0.0,) * 20, ((1.0,) + (0.0,) * 3) * 5, ((0.0,) * 3 + (1.0,)) * 5}
+    steer = c[:, 0, :, 1]
+    assert np.any(np.all(steer == 0.0, axis=1)) and np.any(steer[:, 0] < 0.0)  # held, and back from y = 0.5
+    assert np.all(c >= np.array(m.action_space.low)) and np.all(c <= np.array(m.action_space.high))
+
+
+def test_gaussian_lane_keeping_is_tighter_in_a_narrow_stretch_with_one_constant(scenarios_dir):
+    m = _demand_model(scenarios_dir, "preferences.lane_keeping=gaussian")
+    y = np.array([0.0, 0.3, -0.3])
+    wide, narrow = m.lane_keeping(y, 1.5), m.lane_keeping(y, np.array([1.0]))
+    assert wide[0] == narrow[0]  # the same value at the centre: no reward for the stretch itself
+    assert narrow[1] < wide[1] and wide[1] == wide[2] and narrow[1] == narrow[2]
+    np.testing.assert_allclose(wide[1] - wide[0], -0.5 * (0.3 / (0.125 * 3.0)) ** 2)
+    far = m.lane_keeping(np.array([1.0, 2.0, 4.0]), 1.5)
+    assert far[0] > far[1] > far[2]  # keeps pulling back from outside the lane (no floor)

@@ -53,7 +53,7 @@ import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo_messages import SumoMessages
-from aif_traffic.adapters.sumo_net import SumoSetup, prepare
+from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare
 from aif_traffic.adapters.sumo_users import SumoRoadUsers, SumoUser
 from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
@@ -159,17 +159,34 @@ class SumoWorld(ABC):
 
     def _add_occluders(self) -> None:
         """One parked vehicle per occluder of the scenario (none with occluders = "from_simulation"),
-        of a copy of the type ``parked`` sized as the occluder [m]."""
+        of a copy of the type ``parked`` sized as the occluder [m].  In a route frame the copy's
+        class is SUMO's ``ignoring`` (the road-user record keeps the type's own): the occluder is
+        put on the lane of its route where it stands (``keepRoute=3``), a bus bay or a parking lane
+        closed to the type's class included, where SUMO cannot map a vehicle its lane forbids (it
+        drops it from the net, and crashes writing fcd-output)."""
         vt = self.traci.vehicletype
         self._occluders = []
+        self._occluder_classes: dict[str, str] = {}  # per occluder in a route frame: its type's own class
         occluders = [] if self.scenario.world.occluders_from_simulation else self.scenario.world.occluders
         for k, o in enumerate(occluders):
             vid, tid = f"occluder{k}", f"occluder{k}_type"
             vt.copy("parked", tid)
             vt.setLength(tid, o.length)
             vt.setWidth(tid, o.width)
+            if self.road.route is not None:
+                self._occluder_classes[vid] = vt.getVehicleClass(tid)
+                vt.setVehicleClass(tid, "ignoring")
             self._add_vehicle(vid, tid, departSpeed="0")
             self._occluders.append((vid, o))
+
+    def _check_occluders(self) -> None:
+        """After the first step: every occluder stands on a lane of SUMO's net (a place SUMO cannot
+        map to a lane of the route is one line naming the occluder)."""
+        for k, (vid, o) in enumerate(self._occluders):
+            if not self.traci.vehicle.getLaneID(vid):
+                raise ScenarioError(self.scenario.source, f"world.occluders[{k}]", "a place on a lane of the ego's "
+                                    f"route SUMO can put a parked vehicle on ({' '.join(self.route.edges)})",
+                                    found=f"x = {o.x:g}, y = {o.y:g} m (road frame), off every lane")
 
     def _add_ego(self) -> None:
         """The ego on its route, at depart_pos when set, at its start speed [m/s]."""
@@ -228,10 +245,12 @@ class SumoWorld(ABC):
             traci.simulation.step()
         self._add_occluders()
         self._add_ego()
-        self._collided = False
+        self._collided, self._arrived = False, False
         self._init_state(seed)
         self._place()
         traci.simulation.step()
+        if self.road.route is not None:
+            self._check_occluders()
         # the scene is the scenario's: the route file's own parked vehicles (shown by sumo-gui) go
         self._removed = {v for v in traci.vehicle.getIDList() if traci.vehicle.getTypeID(v) == "parked"}
         for veh in self._removed:
@@ -244,12 +263,19 @@ class SumoWorld(ABC):
         return self._observe()
 
     def _place(self) -> None:
-        """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
+        """Impose the ego's and the occluders' poses (front bumpers, SUMO angles).  Once the ego's
+        front has passed its route's end (road x beyond ``route.x_range``) it leaves SUMO, as a
+        SUMO vehicle arrives: the world goes on integrating it, SUMO no longer has it."""
         tr, keep = self.traci, self.road.keep_route
         x, y, heading, speed = self._pose()
-        fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
-        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
-        tr.vehicle.setSpeed(EGO, max(speed, 0.0))
+        if not self._arrived and x + EGO_LENGTH / 2.0 > self.route.x_range[1]:
+            self._arrived = True
+            tr.vehicle.remove(EGO)
+            log.info("the ego reached the end of its route at t = %.1f s and left the network", self.t)
+        if not self._arrived:
+            fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
+            tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
+            tr.vehicle.setSpeed(EGO, max(speed, 0.0))
         for vid, o in self._occluders:
             fx, fy, angle = self.road.front(o.x, o.y, o.heading, o.length)
             tr.vehicle.moveToXY(vid, "", 0, fx, fy, angle, keepRoute=keep)
@@ -356,12 +382,14 @@ class SumoWorld(ABC):
 
     # -- the world's sensor ---------------------------------------------------------------------
     def occluder_boxes(self) -> np.ndarray:
-        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5)."""
+        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5); in
+        a route frame those whose front lies near the route (:meth:`RoadFrame.near`, ``NEAR_ROUTE``)."""
         tr = self.traci
         rows = [self._centre_box(tr.vehicle.getPosition(vid), tr.vehicle.getAngle(vid), tr.vehicle.getLength(vid),
                                  tr.vehicle.getWidth(vid))
                 for vid in tr.vehicle.getIDList()
-                if vid != EGO and vid not in self._removed and tr.vehicle.getSpeed(vid) <= 0.1]
+                if vid != EGO and vid not in self._removed and tr.vehicle.getSpeed(vid) <= 0.1
+                and self.road.near(*tr.vehicle.getPosition(vid), NEAR_ROUTE)]
         return np.concatenate(rows) if rows else np.zeros((0, 5))
 
     def _contact_speed_or_nan(self) -> float:
@@ -521,6 +549,20 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
             crossed_right=s["y"] < -self.half_width,
             road_users=tuple(self._road_user(u) for u in self.visible_users()),
         )
+
+    def lane_lines(self) -> list[dict]:
+        """The net's lanes in the road frame, for drawing (:meth:`SumoRoadUsers.lane_lines`); in a
+        route frame those whose every point lies near the route (:meth:`RoadFrame.near`,
+        ``NEAR_ROUTE``), each point as its (s, r)."""
+        lines = super().lane_lines()
+        if self.road.route is None:
+            return lines
+        out = []
+        for line in lines:
+            if all(self.road.near(px, py, NEAR_ROUTE) for px, py in line["centre"]):
+                centre = [[round(v, 3) + 0.0 for v in self.road.from_sumo(px, py)[:2]] for px, py in line["centre"]]
+                out.append({"centre": centre, "width": line["width"]})
+        return out
 
     @staticmethod
     def _road_user(u: SumoUser) -> RoadUser:

@@ -42,7 +42,9 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, ro
 ROOT = Path(__file__).resolve().parent.parent.parent
 DEFAULT_ROUTE = "east"  # the ego's route when the scenario names none (the shipped networks)
 ALONG_X_TOLERANCE = 0.01  # [m] how far an ego lane's shape may stray from its y and still run along x
-LATER = "their persons cross an edge along +x and its reverse; sites elsewhere are a later step of issue 14"
+ROUND_TRIP = 0.5  # [m] a SUMO point whose lane-frame (s, r) maps back this close to it lies in the frame
+NEAR_ROUTE = 20.0  # [m] stopped vehicles farther than this from a route frame's centre line occlude nothing there
+SITE_REACH = 10.0  # [m] the farthest a pedestrian site or an occluder may lie from the ego lane's centre (|road y|)
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,16 @@ class RoadFrame:
             return x, y - self.lane_offset, heading
         s, r = self.route.to_frame(x, y)
         return s, r, heading - float(self.route.pose(s)[2])
+
+    def near(self, x: float, y: float, band: float) -> bool:
+        """Whether the SUMO point (x, y) [m] lies within ``band`` [m] of the route's centre line
+        and maps into its lane frame and back to itself (within ``ROUND_TRIP`` m: not beyond a
+        corner's outside, where the frame's (s, r) stand for another point).  Along x: always."""
+        if self.route is None:
+            return True
+        s, r = self.route.to_frame(x, y)
+        bx, by, _ = self.route.to_world(s, r)
+        return abs(r) <= band and math.hypot(float(bx) - x, float(by) - y) <= ROUND_TRIP
 
     def front(self, x: float, y: float, heading: float, length: float) -> tuple[float, float, float]:
         """SUMO x, y of the front of a body whose centre is at road-frame (x, y) with ``heading``
@@ -210,29 +222,23 @@ def _ego_lane_y(lane) -> float | None:
     return float(np.mean(ys)) if along else None
 
 
-def _along_x(edges: list) -> tuple[float | None, Any]:
-    """(SUMO y of the ego lane, None) when the ego lane (each edge's leftmost lane) runs along +x at
-    one y on every edge, else (None, the first lane that does not)."""
+def _along_x(edges: list) -> float | None:
+    """SUMO y of the ego lane when the ego lane (each edge's leftmost lane) runs along +x at one y
+    on every edge, else None."""
     lanes = [e.getLanes()[-1] for e in edges]
     offset = _ego_lane_y(lanes[0])
     for lane in lanes:
         y = _ego_lane_y(lane)
         if y is None or offset is None or abs(y - offset) > ALONG_X_TOLERANCE:
-            return None, lane
-    return offset, None
+            return None
+    return offset
 
 
-def _check_ego_lanes(scenario: Scenario, files: SumoFiles, edges: list, key: str) -> float:
-    """SUMO y of the ego lane (each edge's leftmost lane), which passenger cars may use, runs along
-    +x at one y on every edge and is world.lane_width wide on the first."""
+def _check_ego_lanes(scenario: Scenario, files: SumoFiles, edges: list, key: str) -> None:
+    """The ego lane (each edge's leftmost lane, along +x) passenger cars may use, and
+    world.lane_width wide on the first edge."""
     lanes = [e.getLanes()[-1] for e in edges]
     first = lanes[0]
-    offset, off_x = _along_x(edges)
-    if off_x is not None:
-        (x0, y0), (x1, y1) = off_x.getShape()[0], off_x.getShape()[-1]
-        raise ScenarioError(scenario.source, key, "a route whose ego lane (each edge's leftmost) runs along "
-                            f"SUMO's +x axis at one y for a scenario with pedestrian sites ({LATER})",
-                            found=f"lane {off_x.getID()} from ({x0:g}, {y0:g}) to ({x1:g}, {y1:g})")
     for lane in lanes:
         if not lane.allows("passenger"):
             raise ScenarioError(scenario.source, key, "a route whose ego lane (each edge's leftmost) passenger "
@@ -241,7 +247,6 @@ def _check_ego_lanes(scenario: Scenario, files: SumoFiles, edges: list, key: str
     if abs(first.getWidth() - width) > 1e-6:
         raise ScenarioError(scenario.source, "world.lane_width", f"the width of the ego lane {first.getID()} in "
                             f"{files.net.name} of {files.config.name} ({first.getWidth():g} m)", width)
-    return offset
 
 
 def _start_x(scenario: Scenario, first_lane, x_range: tuple[float, float], key: str) -> float:
@@ -302,9 +307,10 @@ def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
     """The ego's route (see the module's docstring), checked against ``net``."""
     ids, key, where = route_ids(scenario, files)
     edges = route_edges(net, ids, where)
-    if _along_x(edges)[0] is None and not scenario.world.pedestrian_sites:
+    offset = _along_x(edges)
+    if offset is None:
         return _framed_route(scenario, files, ids, edges, key, where)
-    offset = _check_ego_lanes(scenario, files, edges, key)
+    _check_ego_lanes(scenario, files, edges, key)
     first, last = edges[0].getLanes()[-1], edges[-1].getLanes()[-1]
     x_range = (first.getShape()[0][0], last.getShape()[-1][0])
     start_x = _start_x(scenario, first, x_range, key)
@@ -327,12 +333,16 @@ def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...
 def resolve_sites(scenario: Scenario, net, route: EgoRoute) -> list[PedestrianSite]:
     """The scenario's pedestrian sites (road frame); with ``pedestrian_sites = "from_crossings"``
     one per crossing of the net over the route (:func:`sumo_sites.crossing_sites`, in route order)
-    whose site lies ahead of the ego's start by more than the conflict reach, none present."""
+    whose site lies ahead of the ego's start by more than the conflict reach, none present (in the
+    route's lane frame on a route off +x: its s and r)."""
     if not scenario.world.pedestrian_sites_from_crossings:
         return list(scenario.world.pedestrian_sites)
     reach = scenario.preferences.conflict_reach
-    sites = [PedestrianSite(c.x, c.y - route.lane_offset, False) for c in crossing_sites(net, list(route.edges))
-             if c.x - route.start_x > reach]
+    if route.frame.route is None:
+        points = [(c.x, c.y - route.lane_offset) for c in crossing_sites(net, list(route.edges))]
+    else:
+        points = [route.frame.from_sumo(c.x, c.y)[:2] for c in crossing_sites(net, list(route.edges))]
+    sites = [PedestrianSite(float(x), float(y), False) for x, y in points if x - route.start_x > reach]
     if not sites:
         raise ScenarioError(scenario.source, "world.pedestrian_sites", "a route over at least one of the net's "
                             f"crossings ahead of the ego's start (from_crossings; more than {reach:g} m ahead)",
@@ -340,12 +350,29 @@ def resolve_sites(scenario: Scenario, net, route: EgoRoute) -> list[PedestrianSi
     return sites
 
 
+def check_near_route(scenario: Scenario, route: EgoRoute, sites: list[PedestrianSite]) -> None:
+    """Every pedestrian site and occluder (road frame) lies on the route's stretch (``x_range``)
+    and within SITE_REACH of the ego lane's centre (|y|): one line naming the first that does not."""
+    lo, hi = route.x_range
+    along = "SUMO x" if route.frame.route is None else "its lane frame's s"
+    items = [(f"world.pedestrian_sites[{k}]", p.x, p.y) for k, p in enumerate(sites)]
+    if not scenario.world.occluders_from_simulation:
+        items += [(f"world.occluders[{k}]", o.x, o.y) for k, o in enumerate(scenario.world.occluders)]
+    for key, x, y in items:
+        if not lo <= x <= hi:
+            raise ScenarioError(scenario.source, key + ".x", f"a place along the ego's route ({route.key}: {along} "
+                                f"from {lo:g} to {hi:g} m)", x)
+        if abs(y) > SITE_REACH:
+            raise ScenarioError(scenario.source, key + ".y", f"a place near the ego's route, at most {SITE_REACH:g} m "
+                                "from its lane's centre (|y|, road frame: + left)", y)
+
+
 def site_walks(scenario: Scenario, net, route: EgoRoute, sites: list[PedestrianSite]) -> tuple[SiteWalk, ...]:
     """Per pedestrian site (road frame), how its person enters SUMO and crosses
     (:func:`sumo_sites.site_walk`: from the sidewalk point nearest the site, over a crossing there
     or straight across)."""
-    return tuple(site_walk(net, (site.x, site.y + route.lane_offset), (scenario.source, f"world.pedestrian_sites[{k}]"))
-                 for k, site in enumerate(sites))
+    return tuple(site_walk(net, route.frame.to_sumo(site.x, site.y)[:2],
+                           (scenario.source, f"world.pedestrian_sites[{k}]")) for k, site in enumerate(sites))
 
 
 def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
@@ -360,10 +387,11 @@ def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
         # the start moved or the sites are new: the checks against the start and the sites again
         check_scenario(dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x=route.start_x),
                                            world=dataclasses.replace(scenario.world, pedestrian_sites=sites)))
+    check_near_route(scenario, route, sites)
     walks = site_walks(scenario, net, route, sites)  # none without pedestrian sites
     return SumoSetup(files, net, route, frozenset(vtype_ids(files)), walks, route_length_warnings(scenario, route),
                      sites=tuple(sites), options=parse_options(scenario))
 
 
-__all__ = ["EgoRoute", "SumoSetup", "ego_route", "find_config", "prepare", "read_net", "resolve_sites",
+__all__ = ["EgoRoute", "SITE_REACH", "SumoSetup", "check_near_route", "ego_route", "find_config", "prepare", "read_net", "resolve_sites",
            "route_edges", "route_ids", "site_walks"]

@@ -74,7 +74,8 @@ class SumoRoadUsers:
     def _vehicle_kind(self, vid: str) -> str:
         kind = self._kinds.get(vid)
         if kind is None:
-            kind = vehicle_kind(self.traci.vehicle.getVehicleClass(vid))
+            vclass = getattr(self, "_occluder_classes", {}).get(vid)  # an occluder's own class (sumo.SumoWorld)
+            kind = vehicle_kind(vclass or self.traci.vehicle.getVehicleClass(vid))
             self._kinds[vid] = kind
         return kind
 

@@ -22,8 +22,11 @@ SUMO's +x at one y (the shipped networks), SUMO x is the road's x and SUMO y is 
 ``lane_offset`` (the ego lane's centre in the network, read from the net); on any other route the
 road frame is the route's lane frame (x the arc length along its centre line from its start, y to
 its left, headings relative to the centre line's; the ego and the occluders are imposed with
-``keepRoute=3``, on their route).  SUMO positions are of the front bumper and its angle is degrees
-clockwise from north: angle = 90 - degrees(SUMO heading).
+``keepRoute=3``, on their route).  Scenario 1's sites and occluders are given in the road frame
+and its line of sight is computed there, by the world's sensor as by the driver's model (on the
+straight stretch of a site that is SUMO's geometry; before a turn the frame straightens the
+corner).  SUMO positions are of the front bumper and its angle is degrees clockwise from north:
+angle = 90 - degrees(SUMO heading).  The ego leaves SUMO once its front passes its route's end.
 
 Files: the configuration's own net, route and additional files, and the ego's route from the
 scenario (``ego.route`` / ``ego.edges``, checked against the net by
@@ -159,11 +162,11 @@ class SumoWorld(ABC):
 
     def _add_occluders(self) -> None:
         """One parked vehicle per occluder of the scenario (none with occluders = "from_simulation"),
-        of a copy of the type ``parked`` sized as the occluder [m].  In a route frame the copy's
-        class is SUMO's ``ignoring`` (the road-user record keeps the type's own): the occluder is
-        put on the lane of its route where it stands (``keepRoute=3``), a bus bay or a parking lane
-        closed to the type's class included, where SUMO cannot map a vehicle its lane forbids (it
-        drops it from the net, and crashes writing fcd-output)."""
+        of a copy of the type ``parked`` sized as the occluder [m] and of SUMO's class ``ignoring``
+        (the road-user record keeps the type's own class): SUMO maps it onto the lane where it
+        stands, a bus bay or a parking lane closed to the type's class included, where it cannot
+        map a vehicle the lane forbids (that vehicle is off every lane, and SUMO crashes writing
+        fcd-output)."""
         vt = self.traci.vehicletype
         self._occluders = []
         self._occluder_classes: dict[str, str] = {}  # per occluder in a route frame: its type's own class
@@ -173,20 +176,28 @@ class SumoWorld(ABC):
             vt.copy("parked", tid)
             vt.setLength(tid, o.length)
             vt.setWidth(tid, o.width)
-            if self.road.route is not None:
-                self._occluder_classes[vid] = vt.getVehicleClass(tid)
-                vt.setVehicleClass(tid, "ignoring")
+            self._occluder_classes[vid] = vt.getVehicleClass(tid)
+            vt.setVehicleClass(tid, "ignoring")
             self._add_vehicle(vid, tid, departSpeed="0")
             self._occluders.append((vid, o))
 
     def _check_occluders(self) -> None:
-        """After the first step: every occluder stands on a lane of SUMO's net (a place SUMO cannot
-        map to a lane of the route is one line naming the occluder)."""
+        """After the first step: every occluder stands on a lane of SUMO's net beside the ego's
+        (a parking lane, a bus bay, a sidewalk), one line naming the first that does not: off
+        every lane, or on a lane the ego drives, where SUMO, which compares the vehicles of one
+        lane along it only, would count the ego passing it as a collision whatever the gap beside
+        it."""
         for k, (vid, o) in enumerate(self._occluders):
-            if not self.traci.vehicle.getLaneID(vid):
+            lane = self.traci.vehicle.getLaneID(vid)
+            where = f"x = {o.x:g}, y = {o.y:g} m (road frame)"
+            if not lane:
                 raise ScenarioError(self.scenario.source, f"world.occluders[{k}]", "a place on a lane of the ego's "
                                     f"route SUMO can put a parked vehicle on ({' '.join(self.route.edges)})",
-                                    found=f"x = {o.x:g}, y = {o.y:g} m (road frame), off every lane")
+                                    found=f"{where}, off every lane")
+            if lane in self.route.lanes:
+                raise ScenarioError(self.scenario.source, f"world.occluders[{k}]", "a place on a lane beside the "
+                                    "ego's (a parking lane, a bus bay, a sidewalk: SUMO counts the ego passing a "
+                                    "vehicle on its own lane as a collision)", found=f"{where}, on {lane}")
 
     def _add_ego(self) -> None:
         """The ego on its route, at depart_pos when set, at its start speed [m/s]."""
@@ -249,8 +260,7 @@ class SumoWorld(ABC):
         self._init_state(seed)
         self._place()
         traci.simulation.step()
-        if self.road.route is not None:
-            self._check_occluders()
+        self._check_occluders()
         # the scene is the scenario's: the route file's own parked vehicles (shown by sumo-gui) go
         self._removed = {v for v in traci.vehicle.getIDList() if traci.vehicle.getTypeID(v) == "parked"}
         for veh in self._removed:

@@ -13,9 +13,11 @@ The occlusion and time-sharing worlds drive a route whose ego lane runs along +x
 edge along SUMO's x axis (the road frame is SUMO's frame shifted by the ego lane's y, as the
 shipped networks have it), and any other route in its lane frame (:class:`RoadFrame`: x the arc
 length along the route's centre line from its start, y to its left; the lanes from
-:func:`~aif_traffic.adapters.sumo_route.build_route`, junction internal lanes included).
-Pedestrian sites still need a route along +x.  A pedestrian site's person enters at the sidewalk
-point nearest the site and crosses over a crossing there or straight across
+:func:`~aif_traffic.adapters.sumo_route.build_route`, junction internal lanes included).  The
+scenario's occluders and pedestrian sites are in that road frame too (:func:`check_near_route`:
+on the route's stretch, within ``SITE_REACH`` of the ego lane's centre; ``from_crossings`` sites
+are the crossings' ends in it).  A pedestrian site's person enters at the sidewalk point nearest
+the site (mapped to SUMO through the frame) and crosses over a crossing there or straight across
 (:mod:`aif_traffic.adapters.sumo_sites`).  The traffic model's world
 (:mod:`aif_traffic.adapters.sumo_traffic`) drives any route in its lane frame and reuses the
 route checks here (:func:`route_ids`, :func:`route_edges`).
@@ -118,7 +120,8 @@ class EgoRoute:
     ``ego.route``); lane: the ego lane of the first edge; lane_offset: SUMO y of the ego lane's
     centre [m] (along x; 0 in a route frame); x_range: road x of the ego lane's start on the first
     edge and end on the last [m]; start_x: the ego's centre at the start, road frame [m];
-    start_speed [m/s]; frame: the road frame (:class:`RoadFrame`).
+    start_speed [m/s]; frame: the road frame (:class:`RoadFrame`); lanes: the lanes the ego drives,
+    in order (each edge's ego lane; in a route frame its junctions' internal lanes too).
     """
 
     edges: tuple[str, ...]
@@ -129,6 +132,7 @@ class EgoRoute:
     start_x: float
     start_speed: float
     frame: RoadFrame = RoadFrame()
+    lanes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -300,7 +304,8 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
     else:
         start_x = first.frame_s(ego.depart_pos) - EGO_LENGTH / 2.0
     speed = ego.speed if ego.depart_speed is None else ego.depart_speed
-    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame))
+    lanes = tuple(dict.fromkeys(p.lane for p in route.pieces))
+    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes)
 
 
 def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
@@ -315,7 +320,8 @@ def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
     x_range = (first.getShape()[0][0], last.getShape()[-1][0])
     start_x = _start_x(scenario, first, x_range, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
-    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed, RoadFrame(offset))
+    lanes = tuple(e.getLanes()[-1].getID() for e in edges)
+    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed, RoadFrame(offset), lanes)
 
 
 def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...]:

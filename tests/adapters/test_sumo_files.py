@@ -24,6 +24,7 @@ sumo = pytest.importorskip("sumo")
 BIN = Path(sumo.SUMO_HOME) / "bin"
 PEDESTRIAN = SCENARIOS / "occlusion_pedestrian_sumo.toml"  # occlusion model, a present person at x = 39 m
 TIMESHARING = SCENARIOS / "timesharing_baseline.toml"
+BUS_STOP_TURN = SCENARIOS / "occlusion_bus_stop_turn_sumo.toml"  # occlusion model on a route off +x
 ROUTE_WITHOUT_TYPES = '<routes>\n    <route id="main" edges="wc ce"/>\n</routes>\n'
 
 
@@ -210,8 +211,12 @@ BAD = [
     ("depart_pos_off_the_edge", PEDESTRIAN, lambda w: ["ego.depart_pos=500.0"], ["ego.depart_pos", "137.5"]),
     ("start_off_the_route", PEDESTRIAN, lambda w: ["ego.x=-150.0"], ["ego.x", "-100 to 400"]),
     ("depart_pos_onto_the_site", PEDESTRIAN, lambda w: ["ego.depart_pos=137.0"], ["world.pedestrian_sites[0].x"]),
-    ("sites_on_a_diagonal_net", PEDESTRIAN, lambda w: _sets(w["diagonal"], 'ego.edges=["a", "b"]'),
-     ["occlusion_pedestrian_sumo.toml", "ego.edges", "+x axis", "pedestrian sites", "issue 14"]),
+    ("site_far_from_the_route", PEDESTRIAN, lambda w: ["world.pedestrian_sites[0].y=-12.5"],
+     ["occlusion_pedestrian_sumo.toml", "world.pedestrian_sites[0].y", "at most 10 m from its lane's centre", "-12.5"]),
+    ("site_past_the_route_frame", BUS_STOP_TURN, lambda w: ["world.pedestrian_sites[0].x=420.0"],
+     ["occlusion_bus_stop_turn_sumo.toml", "world.pedestrian_sites[0].x", "lane frame's s from 0 to 399.792 m", "420"]),
+    ("occluder_far_from_the_route_frame", BUS_STOP_TURN, lambda w: ["world.occluders[0].y=14.0"],
+     ["occlusion_bus_stop_turn_sumo.toml", "world.occluders[0].y", "at most 10 m"]),
     ("route_frame_lane_width", TIMESHARING, lambda w: _sets(w["grid"], 'world.backend="sumo"', "world.lane_width=3.5",
                                                              'ego.edges=["A0B0", "B0B1"]'),
      ["timesharing_baseline.toml", "world.lane_width", "A0B0_0", "(3 m)"]),
@@ -241,11 +246,18 @@ def test_what_the_net_cannot_do_is_one_line_from_validate_and_run(worlds, tmp_pa
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").rglob("*.csv"))
 
 
-@pytest.mark.parametrize("command", ["validate", "run"])
-def test_a_net_without_an_edge_along_x_is_one_line_at_the_command_line(worlds, tmp_path, command):
-    proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", command, str(PEDESTRIAN), "--set",
-                           f'world.sumo_config="{worlds["diagonal"]}"', "--set", 'ego.edges=["a", "b"]'],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    lines = proc.stderr.strip().splitlines()
-    assert proc.returncode == 2 and len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
-    assert "ego.edges" in lines[0] and "issue 14" in lines[0] and str(PEDESTRIAN) in lines[0]
+def test_the_occlusion_scene_on_a_diagonal_road_validates_and_its_bus_on_the_ego_lane_is_one_line(worlds, tmp_path):
+    """A diagonal road (off +x: the occlusion scene in its route's lane frame) of one lane per
+    direction: the scenario validates, and the run refuses the bus SUMO has to put on the ego's
+    own lane (there is no lane beside it; SUMO would count the ego passing it as a collision) in
+    one line naming the file and the occluder."""
+    args = [str(PEDESTRIAN), "--set", f'world.sumo_config="{worlds["diagonal"]}"', "--set", 'ego.edges=["a", "b"]']
+    for command, status in (("validate", 0), ("run", 2)):
+        proc = subprocess.run([sys.executable, "-m", "aif_traffic.cli", command, *args, "--out", str(tmp_path)][
+                              : None if command == "run" else -2], capture_output=True, text=True, cwd=tmp_path,
+                              timeout=300)
+        assert proc.returncode == status and "Traceback" not in proc.stderr, proc.stderr
+        if command == "run":
+            lines = proc.stderr.strip().splitlines()
+            assert len(lines) == 1 and lines[0].startswith("aif-traffic: error: ") and str(PEDESTRIAN) in lines[0] and "world.occluders[0]" in lines[0], proc.stderr
+            assert "on a_0" in lines[0] and "lane beside the ego's" in lines[0], lines[0]

@@ -333,7 +333,8 @@ def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...
     if need <= ahead:
         return ()
     return (f"{scenario.source}: {route.key}: the ego's route ends {ahead:.0f} m ahead of its start, and "
-            f"{scenario.duration:g} s at {speed:g} m/s take it {need:.0f} m: it would drive off the route's end",)
+            f"{scenario.duration:g} s at {speed:g} m/s take it {need:.0f} m: it would reach the route's end before "
+            "the run ends (and leave the network there)",)
 
 
 def resolve_sites(scenario: Scenario, net, route: EgoRoute) -> list[PedestrianSite]:

@@ -110,7 +110,7 @@ def test_the_street_turned_to_minus_x_and_minus_y_is_driven_as_along_plus_x(stre
     steps out there and lets it cross (present); in SUMO the bus stands in the bus bay (a lane
     closed to its class), at its road-frame place, and the ego's distance from its lane's centre
     is the CSV's |y| (to 1 cm; the driver's own lateral moves, up to 0.9 m here, are the same in
-    every direction)."""
+    every direction), and the net's lanes are drawn in the frame where they are along +x."""
     runs = {name: _street_run(config, present) for name, config in streets.items()}
     base, _, framed = runs["+x"]
     assert not framed
@@ -129,6 +129,9 @@ def test_the_street_turned_to_minus_x_and_minus_y_is_driven_as_along_plus_x(stre
         assert probe.bus_lanes == {"ab_1"}, name  # the bus bay
         assert np.allclose(probe.bus_centres, [(100.0, -3.2)], atol=0.01), name
         assert np.allclose(probe.offsets, np.abs(traj.column("y")), atol=0.01), name  # SUMO's lane offset is |y|
+        assert len(traj.road) == len(base.road) == 5, name  # the lanes drawn (the sidecar's road), in the frame
+        for line, line0 in zip(traj.road, base.road):
+            assert np.allclose(line["centre"], line0["centre"], atol=0.01), name
 
 
 def test_from_crossings_on_a_turning_route_are_its_crossings_in_its_lane_frame():
@@ -194,3 +197,22 @@ def test_the_bus_stop_turn_reaches_its_end_in_its_lane_at_green(path, tmp_path):
     else:
         assert m["min_speed"] < 3.0 and traj.column("speed")[-1] > 9.0
     assert (tmp_path / "seed0.fcd.xml").stat().st_size > 0
+
+
+@pytest.mark.parametrize("direction", ["+x", "-y"])
+def test_the_ego_leaves_sumo_at_its_routes_end_and_the_run_goes_on(streets, direction):
+    """The ego 12 m before the street's end at 10 m/s: its front passes the end in the second
+    second; from then on SUMO has no ego (it does not stand off the net), and the run's rows go
+    on to the scenario's duration."""
+    scenario = load_scenario(TURN, [f'world.sumo_config="{streets[direction]}"', 'ego.edges=["ab"]', "ego.x=185.0",
+                                    "world.sumo_warmup=0.0", "world.occluders=[]", "world.pedestrian_sites[0].x=100.0",
+                                    "duration=3.0"])
+    world, seen = make_world(scenario), []
+    try:
+        traj = run_episode(world, make_agent(scenario, 0), scenario, 0,
+                           observer=lambda w: seen.append(EGO_ID in w.traci.vehicle.getIDList()))
+    finally:
+        world.close()
+    fronts = traj.column("x") + EGO_LENGTH / 2.0
+    assert len(traj.rows) == scenario.steps + 1 and fronts[-1] > 200.0 + 5.0
+    assert seen == [bool(f <= 200.0) for f in fronts]  # in SUMO until its front passes the end (at 200 m)

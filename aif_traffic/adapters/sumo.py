@@ -418,7 +418,9 @@ class SumoWorld(ABC):
 
 
 class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
-    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians.
+    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians,
+    all in the road frame (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`; on a route off +x
+    its lane frame: the ego's x, the sites' and the occluders' are s along the route, y is r).
 
     For the record (``<run>.road_users.csv`` and the sidecar's ``road``, drawn by ``aif-traffic
     animate``), the sensor also reads SUMO's road users in range and which of them are in line of

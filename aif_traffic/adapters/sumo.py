@@ -22,8 +22,11 @@ SUMO's +x at one y (the shipped networks), SUMO x is the road's x and SUMO y is 
 ``lane_offset`` (the ego lane's centre in the network, read from the net); on any other route the
 road frame is the route's lane frame (x the arc length along its centre line from its start, y to
 its left, headings relative to the centre line's; the ego and the occluders are imposed with
-``keepRoute=3``, on their route).  SUMO positions are of the front bumper and its angle is degrees
-clockwise from north: angle = 90 - degrees(SUMO heading).
+``keepRoute=3``, on their route).  Scenario 1's sites and occluders are given in the road frame
+and its line of sight is computed there, by the world's sensor as by the driver's model (on the
+straight stretch of a site that is SUMO's geometry; before a turn the frame straightens the
+corner).  SUMO positions are of the front bumper and its angle is degrees clockwise from north:
+angle = 90 - degrees(SUMO heading).  The ego leaves SUMO once its front passes its route's end.
 
 Files: the configuration's own net, route and additional files, and the ego's route from the
 scenario (``ego.route`` / ``ego.edges``, checked against the net by
@@ -53,7 +56,7 @@ import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo_messages import SumoMessages
-from aif_traffic.adapters.sumo_net import SumoSetup, prepare
+from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare
 from aif_traffic.adapters.sumo_users import SumoRoadUsers, SumoUser
 from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
@@ -159,17 +162,42 @@ class SumoWorld(ABC):
 
     def _add_occluders(self) -> None:
         """One parked vehicle per occluder of the scenario (none with occluders = "from_simulation"),
-        of a copy of the type ``parked`` sized as the occluder [m]."""
+        of a copy of the type ``parked`` sized as the occluder [m] and of SUMO's class ``ignoring``
+        (the road-user record keeps the type's own class): SUMO maps it onto the lane where it
+        stands, a bus bay or a parking lane closed to the type's class included, where it cannot
+        map a vehicle the lane forbids (that vehicle is off every lane, and SUMO crashes writing
+        fcd-output)."""
         vt = self.traci.vehicletype
         self._occluders = []
+        self._occluder_classes: dict[str, str] = {}  # per occluder in a route frame: its type's own class
         occluders = [] if self.scenario.world.occluders_from_simulation else self.scenario.world.occluders
         for k, o in enumerate(occluders):
             vid, tid = f"occluder{k}", f"occluder{k}_type"
             vt.copy("parked", tid)
             vt.setLength(tid, o.length)
             vt.setWidth(tid, o.width)
+            self._occluder_classes[vid] = vt.getVehicleClass(tid)
+            vt.setVehicleClass(tid, "ignoring")
             self._add_vehicle(vid, tid, departSpeed="0")
             self._occluders.append((vid, o))
+
+    def _check_occluders(self) -> None:
+        """After the first step: every occluder stands on a lane of SUMO's net beside the ego's
+        (a parking lane, a bus bay, a sidewalk), one line naming the first that does not: off
+        every lane, or on a lane the ego drives, where SUMO, which compares the vehicles of one
+        lane along it only, would count the ego passing it as a collision whatever the gap beside
+        it."""
+        for k, (vid, o) in enumerate(self._occluders):
+            lane = self.traci.vehicle.getLaneID(vid)
+            where = f"x = {o.x:g}, y = {o.y:g} m (road frame)"
+            if not lane:
+                raise ScenarioError(self.scenario.source, f"world.occluders[{k}]", "a place on a lane of the ego's "
+                                    f"route SUMO can put a parked vehicle on ({' '.join(self.route.edges)})",
+                                    found=f"{where}, off every lane")
+            if lane in self.route.lanes:
+                raise ScenarioError(self.scenario.source, f"world.occluders[{k}]", "a place on a lane beside the "
+                                    "ego's (a parking lane, a bus bay, a sidewalk: SUMO counts the ego passing a "
+                                    "vehicle on its own lane as a collision)", found=f"{where}, on {lane}")
 
     def _add_ego(self) -> None:
         """The ego on its route, at depart_pos when set, at its start speed [m/s]."""
@@ -228,10 +256,11 @@ class SumoWorld(ABC):
             traci.simulation.step()
         self._add_occluders()
         self._add_ego()
-        self._collided = False
+        self._collided, self._arrived = False, False
         self._init_state(seed)
         self._place()
         traci.simulation.step()
+        self._check_occluders()
         # the scene is the scenario's: the route file's own parked vehicles (shown by sumo-gui) go
         self._removed = {v for v in traci.vehicle.getIDList() if traci.vehicle.getTypeID(v) == "parked"}
         for veh in self._removed:
@@ -244,12 +273,19 @@ class SumoWorld(ABC):
         return self._observe()
 
     def _place(self) -> None:
-        """Impose the ego's and the occluders' poses (front bumpers, SUMO angles)."""
+        """Impose the ego's and the occluders' poses (front bumpers, SUMO angles).  Once the ego's
+        front has passed its route's end (road x beyond ``route.x_range``) it leaves SUMO, as a
+        SUMO vehicle arrives: the world goes on integrating it, SUMO no longer has it."""
         tr, keep = self.traci, self.road.keep_route
         x, y, heading, speed = self._pose()
-        fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
-        tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
-        tr.vehicle.setSpeed(EGO, max(speed, 0.0))
+        if not self._arrived and x + EGO_LENGTH / 2.0 > self.route.x_range[1]:
+            self._arrived = True
+            tr.vehicle.remove(EGO)
+            log.info("the ego reached the end of its route at t = %.1f s and left the network", self.t)
+        if not self._arrived:
+            fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
+            tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
+            tr.vehicle.setSpeed(EGO, max(speed, 0.0))
         for vid, o in self._occluders:
             fx, fy, angle = self.road.front(o.x, o.y, o.heading, o.length)
             tr.vehicle.moveToXY(vid, "", 0, fx, fy, angle, keepRoute=keep)
@@ -356,12 +392,14 @@ class SumoWorld(ABC):
 
     # -- the world's sensor ---------------------------------------------------------------------
     def occluder_boxes(self) -> np.ndarray:
-        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5)."""
+        """Stopped and parked vehicles (not the ego) as oriented boxes in the road frame: (B, 5); in
+        a route frame those whose front lies near the route (:meth:`RoadFrame.near`, ``NEAR_ROUTE``)."""
         tr = self.traci
         rows = [self._centre_box(tr.vehicle.getPosition(vid), tr.vehicle.getAngle(vid), tr.vehicle.getLength(vid),
                                  tr.vehicle.getWidth(vid))
                 for vid in tr.vehicle.getIDList()
-                if vid != EGO and vid not in self._removed and tr.vehicle.getSpeed(vid) <= 0.1]
+                if vid != EGO and vid not in self._removed and tr.vehicle.getSpeed(vid) <= 0.1
+                and self.road.near(*tr.vehicle.getPosition(vid), NEAR_ROUTE)]
         return np.concatenate(rows) if rows else np.zeros((0, 5))
 
     def _contact_speed_or_nan(self) -> float:
@@ -380,7 +418,9 @@ class SumoWorld(ABC):
 
 
 class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
-    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians.
+    """Scenario 1 on SUMO (``sumo_nets/occlusion``): the point-mass ego, occluders, pedestrians,
+    all in the road frame (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`; on a route off +x
+    its lane frame: the ego's x, the sites' and the occluders' are s along the route, y is r).
 
     For the record (``<run>.road_users.csv`` and the sidecar's ``road``, drawn by ``aif-traffic
     animate``), the sensor also reads SUMO's road users in range and which of them are in line of
@@ -521,6 +561,20 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
             crossed_right=s["y"] < -self.half_width,
             road_users=tuple(self._road_user(u) for u in self.visible_users()),
         )
+
+    def lane_lines(self) -> list[dict]:
+        """The net's lanes in the road frame, for drawing (:meth:`SumoRoadUsers.lane_lines`); in a
+        route frame those whose every point lies near the route (:meth:`RoadFrame.near`,
+        ``NEAR_ROUTE``), each point as its (s, r)."""
+        lines = super().lane_lines()
+        if self.road.route is None:
+            return lines
+        out = []
+        for line in lines:
+            if all(self.road.near(px, py, NEAR_ROUTE) for px, py in line["centre"]):
+                centre = [[round(v, 3) + 0.0 for v in self.road.from_sumo(px, py)[:2]] for px, py in line["centre"]]
+                out.append({"centre": centre, "width": line["width"]})
+        return out
 
     @staticmethod
     def _road_user(u: SumoUser) -> RoadUser:

@@ -105,7 +105,7 @@ def run_bench(quick: bool = False, progress: Callable[[int, int, str], None] | N
         result["estimator"] = scenario.planner.epistemic
         variants = {}
         for est in kind.bench_estimators:
-            s = load_scenario(path, [f"planner.epistemic=\"{est}\""])
+            s = load_scenario(scenarios_dir() / (kind.bench_reference or kind.bench_scenario), [f"planner.epistemic=\"{est}\""])
             variants[est] = time_decisions(s, max_decisions=kind.bench_decisions)
             if not quick and make_model(s).deterministic:  # the pairwise reference over all planning particles
                 time_decisions(s, merge=False, max_decisions=1)  # warm-up: its first call compiles a kernel

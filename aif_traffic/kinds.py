@@ -44,6 +44,7 @@ class ModelKind:
     belief_panel: tuple[str, str] = ("p_pedestrian", "P(pedestrian)")  # (CSV column, label) of its belief panel
     bench_scenario: str = ""  # shipped scenario the benchmark times
     bench_estimators: tuple[str, ...] = ()
+    bench_reference: str = ""  # a shipped scenario whose estimator variants are timed instead (the paper's profile)
     bench_decisions: int | None = None  # decisions timed (None: the whole episode)
     highway_world: str = "aif_traffic.adapters.highway:HighwayWorld"  # entry point of its highway-env world
     env_normalized_id: str = ""  # gymnasium id of its normalised variant (actions in [-1, 1], a discrete gaze)
@@ -104,8 +105,9 @@ TIMESHARING = ModelKind(
     observation_dims=(2, 0),
     view="lane_belief",
     belief_panel=("gaze", "gaze (1 on road)"),
-    bench_scenario="timesharing_vts.toml",
-    bench_estimators=("gaussian", "kde"),
+    bench_scenario="timesharing_glance.toml",  # the kind's defaults
+    bench_estimators=("gaussian", "kde"),  # of the paper's profile: the default's information is the belief course's
+    bench_reference="timesharing_vts.toml",
     bench_decisions=60,  # 12 s of a time-sharing run: glances on and off
 )
 

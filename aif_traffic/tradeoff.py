@@ -33,23 +33,30 @@ class GlanceTradeoff:
 
 def glance_tradeoff(scenario: Scenario, steps: int = 40, particles: int = 256, seed: int = 0) -> GlanceTradeoff:
     """Grow a belief naturally (driving straight at the start speed, eyes off road) and score,
-    after every step, a one-step policy that looks at the road against one that does not."""
+    after every step, a one-step policy that looks at the road against one that does not (the
+    paper's rollouts), or, with a predicted belief, a policy over the horizon that looks now
+    against the same policy looking one step later."""
     model = TimesharingModel(scenario)
     rng = np.random.default_rng(seed)
     v = scenario.ego.speed
     blind = Observation(t=0.0, x=NAN, y=NAN, heading=NAN, speed=v, vx=NAN, vy=NAN, ax=0.0, ay=NAN,
                         steering=NAN, steering_rate=0.0, gaze=0)
     belief = model.initial_particles(particles, rng)
-    plans = np.zeros((2, 1, 3))
-    plans[1, 0, 2] = 1.0  # plan 0 looks away, plan 1 looks at the road
+    # the paper's rollouts: one step.  A predicted belief (lateral_prediction = "belief") scores a
+    # step before its look, so a look pays off only later: over the planner's horizon, looking now
+    # against one step later (both on the road after it)
+    horizon = 1 if model.prediction == "rollouts" else int(round(scenario.planner.horizon / model.dt))
+    plans = np.zeros((2, horizon, 3))
+    plans[:, 1:, 2] = 1.0
+    plans[1, 0, 2] = 1.0  # plan 0 looks away now, plan 1 looks at the road
     weights = np.full(particles, 1.0 / particles)
     sig, prag, epi = [], [], []
     for _ in range(steps):
         belief = model.condition(model.propagate(belief, np.zeros(3), rng), blind)
         rollout = model.rollout(belief, plans, rng)
         sig.append(belief[:, Y].std())
-        prag.append(pragmatic_value(rollout.log_preference, weights)[:, 0])
-        epi.append(rollout.epistemic[:, 0])
+        prag.append(pragmatic_value(rollout.log_preference, weights).sum(axis=-1))
+        epi.append(rollout.epistemic.sum(axis=-1))
     sigma, pragmatic, epistemic = np.array(sig), np.array(prag), np.array(epi)
     total = pragmatic + scenario.planner.epistemic_weight * epistemic
     better = np.flatnonzero(total[:, 1] > total[:, 0])

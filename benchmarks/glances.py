@@ -1,4 +1,4 @@
-"""Scenario 2 glance statistics and the 2a/2b comparisons, glance and paper profiles.
+"""Scenario 2 glance statistics and the 2a/2b comparisons, the time-sharing defaults and the paper profile.
 
     python benchmarks/glances.py --seeds 10 --workers 2
 
@@ -20,8 +20,8 @@ from aif_traffic.scenario import load_scenario
 from aif_traffic.stats import compare
 
 CONDITIONS = {
-    "glance/baseline": "timesharing_glance_baseline", "glance/vts": "timesharing_glance",
-    "glance/narrow": "timesharing_glance_narrow",
+    "default/baseline": "timesharing_glance_baseline", "default/vts": "timesharing_glance",
+    "default/narrow": "timesharing_glance_narrow",
     "paper/baseline": "timesharing_baseline", "paper/vts": "timesharing_vts", "paper/narrow": "timesharing_narrow",
 }
 CLAIMS = (("2a SDLP up", "baseline", "vts", "sdlp", 1), ("2a speed down", "baseline", "vts", "mean_speed", -1),
@@ -60,7 +60,7 @@ def main() -> None:
               f"{f('lane_exits'):.1f} |")
     print("\n| profile | claim | a | b | b - a | Welch p | Cohen d | holds |")
     print("|---|---|---|---|---|---|---|---|")
-    for profile in ("glance", "paper"):
+    for profile in ("default", "paper"):
         for claim, a, b, metric, sign in CLAIMS:
             c = compare([m[metric] for m in res[f"{profile}/{a}"]["m"]], [m[metric] for m in res[f"{profile}/{b}"]["m"]])
             holds = "yes" if sign * c.difference > 0 and c.p < 0.05 else ("direction only" if sign * c.difference > 0

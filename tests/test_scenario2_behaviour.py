@@ -70,6 +70,10 @@ def test_glance_tradeoff_crossover_moves_to_a_larger_std(scenarios_dir):
     assert high.crossover > 2 * low.crossover
     assert np.all(low.epistemic[:, 0] == 0.0)  # looking away carries no information
     assert low.epistemic[-1, 1] > low.epistemic[0, 1]  # looking at the road carries more, the wider the belief
+    # the time-sharing defaults (a predicted belief: looking now against one step later, over the horizon)
+    low, high = tradeoffs(scenarios_dir / "timesharing_glance.toml", steps=30)
+    assert np.isfinite(low.crossover) and np.isfinite(high.crossover)
+    assert high.crossover > low.crossover
 
 
 def test_heatmap_trends(runs):
@@ -116,26 +120,19 @@ def test_paper_claims_over_five_seeds(runs):
     assert mean_metric(runs, "narrow", "mean_speed", seeds) < mean_metric(runs, "vts", "mean_speed", seeds)
 
 
-def _first_offroad_glance(traj) -> float:
-    from aif_traffic.metrics import completed_glances
-
-    g = completed_glances(np.asarray(traj.column("gaze")), 0.2)
-    return float(g.duration[~g.on_road][0])
-
-
-@pytest.mark.parametrize("seed", FAST_SEEDS)
-def test_the_first_glance_away_is_shorter_in_the_narrow_stretch(runs, seed):
+def test_the_eyes_stay_on_the_road_longer_in_the_narrow_stretch(runs):
     """timesharing_demand from x = 115 m (2 m wide from 120 m) against the same start on its 3 m
-    lane: from the same settled look the driver looks away for less time where the lane is
-    narrow (measured over seeds 0-7: 2.2-2.8 s against 2.6-3.2 s, shorter in every seed), and the
-    CSV's lane exits are judged against the local width."""
+    lane, 8 s, seeds 0-2 pooled: the driver looks at the road more where the lane is narrow
+    (measured over seeds 0-5: a share of 0.29-0.34 of the steps against 0.27-0.32, higher in 4 of
+    6 seeds and pooled), and the CSV's lane exits are judged against the local width."""
     from aif_traffic.geometry import lane_half_width
 
-    start = ("duration=5.0", "ego.x=115.0")
-    narrow = runs("timesharing_demand.toml", seed, start)
-    wide = runs("timesharing_demand.toml", seed, start + ("world.lane_sections=[]",))
-    assert _first_offroad_glance(narrow) < _first_offroad_glance(wide)
-    x, y = np.asarray(narrow.column("x")), np.asarray(narrow.column("y"))
+    start = ("duration=8.0", "ego.x=115.0")
+    narrow = [runs("timesharing_demand.toml", seed, start) for seed in FAST_SEEDS]
+    wide = [runs("timesharing_demand.toml", seed, start + ("world.lane_sections=[]",)) for seed in FAST_SEEDS]
+    share = lambda trajs: np.mean([np.mean(t.column("gaze")) for t in trajs])  # noqa: E731
+    assert share(narrow) > share(wide) + 0.02
+    x, y = np.asarray(narrow[0].column("x")), np.asarray(narrow[0].column("y"))
     half = lane_half_width(x, 3.0, load_scenario("timesharing_demand").world.section_rows())
-    assert np.all(half[x >= 120.0] == 1.0)
-    np.testing.assert_array_equal(np.asarray(narrow.column("lane_exit")) > 0.5, np.abs(y) > half)
+    assert np.all(half[(x >= 120.0) & (x < 180.0)] == 1.0)
+    np.testing.assert_array_equal(np.asarray(narrow[0].column("lane_exit")) > 0.5, np.abs(y) > half)

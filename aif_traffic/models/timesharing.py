@@ -41,6 +41,8 @@ from scipy.special import ndtr
 
 from aif_traffic.agent.efe import loo_kde_information, particle_variance, variance_information
 from aif_traffic.agent.model import ActionSpace, Rollout
+from aif_traffic.compiled import use_compiled
+from aif_traffic.models import glance_kernel
 from aif_traffic.models.glance import SETTLED, belief_course, dwell_after, glance_noise
 from aif_traffic.agent.preferences import Absolute, Bernoulli, Gaussian, Triangular
 from aif_traffic.geometry import lane_half_width
@@ -54,8 +56,8 @@ STATE_DIM = 9
 _NODES, _NODE_WEIGHTS = np.polynomial.hermite_e.hermegauss(5)
 _NODE_WEIGHTS = _NODE_WEIGHTS / _NODE_WEIGHTS.sum()
 CENTRE_TIMES = (2.5, 4.0)
-SPEED_DROPS = (0.5, 1.0)  # [m/s] candidate slow-downs below the current speed  # [s] the centring candidates' settling times
-GAZE_LOOKS = (1, 2, 3, 5)  # candidate glances on the road [steps]
+SPEED_DROPS = (0.5,)  # [m/s] candidate slow-downs below the current speed  # [s] the centring candidates' settling times
+GAZE_LOOKS = (1, 2, 3)  # candidate glances on the road [steps]
 GAZE_AWAYS = (3, 5, 7, 9)  # candidate glances away [steps]
 
 
@@ -94,6 +96,7 @@ class TimesharingModel:
         self.acquisition = w.glance_acquisition  # τ_a [s]
         self.exact_look = max(w.glance_noise) == 0.0
         self.prediction = pl.lateral_prediction
+        self.compiled = use_compiled(pl.compiled)  # the belief course's compiled twin (glance_kernel)
         self.scored_always = pref.lane_keeping_scored == "states"
         self.lane_shape = pref.lane_keeping
         self.spread = pref.lane_keeping_spread
@@ -315,19 +318,25 @@ class TimesharingModel:
         (a plan that looks once and never again pays for the end of its horizon, which the next
         decisions would look at anyway).  CEM refines from the best of them and of its own samples."""
         mean = particles.mean(axis=0)
-        lateral = [np.zeros(horizon)] + [self.centre_profile(mean[Y], mean[TH], mean[DL], mean[V], t, horizon)
-                                         for t in CENTRE_TIMES]
-        v_pref = self.preferences.speed.mean
+        lateral = np.stack([np.zeros(horizon)] + [self.centre_profile(mean[Y], mean[TH], mean[DL], mean[V], t, horizon)
+                                                  for t in CENTRE_TIMES])
         steps = np.arange(horizon)
-        lon = [np.zeros(horizon), np.full(horizon, np.clip((v_pref - mean[V]) / 2.0, -1.0, 1.0))]
-        lon += [np.where(steps * self.dt < 2.0, -drop / 2.0, 0.0) for drop in SPEED_DROPS]  # ease off over 2 s
+        v_pref = self.preferences.speed.mean
+        lon = np.stack([np.zeros(horizon), np.full(horizon, np.clip((v_pref - mean[V]) / 2.0, -1.0, 1.0))]
+                       + [np.where(steps * self.dt < 2.0, -drop / 2.0, 0.0) for drop in SPEED_DROPS])  # ease off over 2 s
         gazes = [np.ones(horizon, dtype=bool), np.zeros(horizon, dtype=bool)]
         for on in GAZE_LOOKS:  # time sharing: on for `on` steps, away for `away`, repeated, looking first or last
             for away in GAZE_AWAYS:
                 cycle = steps % (on + away)
                 gazes += [cycle < on, cycle >= away]
-        out = [np.stack([a, w, g.astype(float)], axis=-1) for w in lateral for a in lon for g in gazes]
-        plans = np.clip(np.array(out), self.action_space.low, self.action_space.high)
+        gaze = np.array(gazes, dtype=float)
+        nl, na, ng = len(lateral), len(lon), len(gaze)
+        out = np.empty((nl, na, ng, horizon, 3))
+        out[..., 0] = lon[None, :, None, :]
+        out[..., 1] = lateral[:, None, None, :]
+        out[..., 2] = gaze[None, None, :, :]
+        out = out.reshape(nl * na * ng, horizon, 3)
+        plans = np.clip(out, self.action_space.low, self.action_space.high)
         return np.repeat(plans[:, None], branches, axis=1)
 
     def rollout(self, particles: np.ndarray, plans: np.ndarray, rng: np.random.Generator) -> Rollout:
@@ -373,8 +382,14 @@ class TimesharingModel:
         lateral = particles[:, [Y, TH, DL]]
         cov = np.cov(lateral, rowvar=False, bias=True) if particles.shape[0] > 1 else np.zeros((3, 3))
         on_road = plans[:, :, 2] >= 0.5
-        var_y, info = belief_course(cov, entering[:, 0, :], on_road, float(mean[K]), self.noise**2, self.glance_floor,
-                                    self.acquisition, self.dt, WHEELBASE)
+        if self.compiled:
+            var_y, info = glance_kernel.belief_course(
+                np.ascontiguousarray(cov), np.ascontiguousarray(entering[:, 0, :], dtype=float), on_road,
+                float(mean[K]), self.noise**2, float(self.glance_floor[0]), float(self.glance_floor[1]),
+                float(self.acquisition), self.dt, WHEELBASE)
+        else:
+            var_y, info = belief_course(cov, entering[:, 0, :], on_road, float(mean[K]), self.noise**2,
+                                        self.glance_floor, self.acquisition, self.dt, WHEELBASE)
         pref = self.preferences
         log_pref = (pref.speed.log_prob(speeds) + pref.acceleration.log_prob(accs)
                     + (pref.steering_rate.log_prob(w_cmd) + pref.gaze.log_prob(on_road)

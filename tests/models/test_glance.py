@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from aif_traffic import compiled
 from aif_traffic.agent.efe import pragmatic_value
 from aif_traffic.envs.gaze_lane import STEERING_SEEN, GazeLaneEnv
+from aif_traffic.models import glance_kernel
 from aif_traffic.models.glance import belief_course, glance_noise
 from aif_traffic.models.timesharing import DL, TH, Y, TimesharingModel
 from aif_traffic.records import Observation
@@ -145,3 +147,20 @@ def test_paper_profile_sensor_is_exact():
     reading = env.reading
     assert reading[1] == env.vehicle.state[1] and reading[3] == env.vehicle.state[3]  # highway-env frame, both
     assert reading[STEERING_SEEN] == 1.0
+
+
+@pytest.mark.skipif(not compiled.available(), reason="numba is not installed")
+def test_the_compiled_belief_course_agrees_with_the_numpy_reference():
+    """glance_kernel.belief_course against glance.belief_course, on random covariances, speeds
+    through a stop and mixed gaze patterns with a dwell carried in."""
+    rng = np.random.default_rng(11)
+    for trial in range(5):
+        a = rng.normal(size=(3, 3)) * [0.3, 0.02, 0.004]
+        cov0 = a @ a.T
+        on_road = rng.random((16, 20)) < 0.5
+        speeds = np.clip(rng.normal(9.0, 3.0, (16, 20)), 0.0, None)
+        dwell = 0.0 if trial == 0 else float(rng.uniform(0.2, 2.0))
+        ref = belief_course(cov0, speeds, on_road, dwell, 1.8e-6, FLOOR, 0.5, 0.2, 2.5)
+        got = glance_kernel.belief_course(cov0, speeds, on_road, dwell, 1.8e-6, FLOOR[0], FLOOR[1], 0.5, 0.2, 2.5)
+        for r, g in zip(ref, got):
+            np.testing.assert_allclose(g, r, rtol=1e-12, atol=1e-15)

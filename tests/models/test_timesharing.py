@@ -121,8 +121,8 @@ def test_a_lane_section_is_narrower_in_the_model(scenarios_dir):
     """timesharing_demand: 3 m, and 2 m on x in [120, 180) m (tapers on [100, 120) and [180, 200)).
     A particle 1.2 m left of the centre is in the lane at x = 50 m and beyond its edge at 150 m:
     the rumble strips, the recovery and the lane exits of both rollout forms use the local width,
-    and lane keeping keeps the constant of the 3 m lane."""
-    model = _demand_model(scenarios_dir)
+    and lane keeping (the triangle here; the Gaussian below) keeps the constant of the 3 m lane."""
+    model = _demand_model(scenarios_dir, "preferences.lane_keeping=triangular")
     p = model.initial_particles(2, np.random.default_rng(0))
     p[:, 0], p[:, Y] = [50.0, 150.0], 1.2
     assert np.isfinite(model.log_likelihood(p, observation(gaze=0))).tolist() == [True, False]
@@ -142,7 +142,7 @@ def test_a_lane_section_is_narrower_in_the_model(scenarios_dir):
             q[:, 0], q[:, Y] = x, 1.2
             exits.append(m.rollout(q, plans, np.random.default_rng(2)).log_preference[0, 0, 0])
         assert exits[1] < exits[0] - 900.0  # the lane-exit penalty (-1000) at the narrow x only
-    plain = TimesharingModel(load_scenario(scenarios_dir / "timesharing_glance.toml"))
+    plain = TimesharingModel(load_scenario(scenarios_dir / "timesharing_glance.toml", ["preferences.lane_keeping=triangular"]))
     y = np.linspace(-2.0, 2.0, 41)
     np.testing.assert_array_equal(plain.lane_keeping(y, 1.5), plain.preferences.lane_keeping.log_prob(y))
 

@@ -19,7 +19,7 @@ demo: $(STAMP)
 	$(BIN)/aif-traffic reproduce --quick --out out
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow

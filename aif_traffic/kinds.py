@@ -44,6 +44,7 @@ class ModelKind:
     belief_panel: tuple[str, str] = ("p_pedestrian", "P(pedestrian)")  # (CSV column, label) of its belief panel
     bench_scenario: str = ""  # shipped scenario the benchmark times
     bench_estimators: tuple[str, ...] = ()
+    profiles: dict = field(default_factory=dict)  # per profile name, this kind's values of it (before `defaults`)
     bench_reference: str = ""  # a shipped scenario whose estimator variants are timed instead (the paper's profile)
     bench_decisions: int | None = None  # decisions timed (None: the whole episode)
     highway_world: str = "aif_traffic.adapters.highway:HighwayWorld"  # entry point of its highway-env world
@@ -100,7 +101,8 @@ TIMESHARING = ModelKind(
     defaults={"planner": {"particles": 32, "epistemic": "gaussian", "lateral_prediction": "belief"},
               "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005]},
               "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
-                              "steering_rate": {"mean": 0.0, "std": 0.015}}},
+                              "steering_rate": {"mean": 0.0, "std": 0.015}, "speed": {"mean": 10.0, "std": 2.5}}},
+    profiles={"paper": {"preferences": {"speed": {"mean": 10.0, "std": 1.0}}}},  # Table 4's speed preference
     state_dims=(9, 0),
     observation_dims=(2, 0),
     view="lane_belief",

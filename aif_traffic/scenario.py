@@ -683,7 +683,7 @@ PROFILES: dict[str, dict[str, dict[str, Any]]] = {
     "glance": {
         "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005], "glance_acquisition": 0.5},
         "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
-                        "steering_rate": {"mean": 0.0, "std": 0.015}},
+                        "steering_rate": {"mean": 0.0, "std": 0.015}, "speed": {"mean": 10.0, "std": 2.5}},
         "planner": {"lateral_prediction": "belief"},
     },
 }
@@ -708,6 +708,7 @@ def _apply_profile(raw: dict, source: str) -> None:
     _apply_defaults(raw, PROFILES[name])
     model = raw.get("model")
     if isinstance(model, str) and model in KINDS:  # an unknown kind is the validator's to name
+        _apply_defaults(raw, KINDS[model].profiles.get(name, {}))  # the kind's own values of that profile
         _apply_defaults(raw, KINDS[model].defaults)
 
 

@@ -123,7 +123,7 @@ def test_paper_claims_over_five_seeds(runs):
 def test_the_eyes_stay_on_the_road_longer_in_the_narrow_stretch(runs):
     """timesharing_demand from x = 115 m (2 m wide from 120 m) against the same start on its 3 m
     lane, 8 s, seeds 0-2 pooled: the driver looks at the road more where the lane is narrow
-    (measured over seeds 0-5: a share of 0.29-0.34 of the steps against 0.27-0.32, higher in 4 of
+    (measured over seeds 0-5: a share of 0.27-0.37 of the steps against 0.22-0.34, higher in 4 of
     6 seeds and pooled), and the CSV's lane exits are judged against the local width."""
     from aif_traffic.geometry import lane_half_width
 

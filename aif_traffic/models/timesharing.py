@@ -25,6 +25,10 @@ Two forms of the lateral prediction (``planner.lateral_prediction``):
 ``rollouts`` (paper)  open-loop particle rollouts with common steering noise; the information of
     an on-road look at (y, θ) is estimated from the rollouts' spread (LOO-KDE or Gaussian closed
     form, see :mod:`aif_traffic.agent.efe`).
+Structured candidate plans (:meth:`TimesharingModel.candidate_plans`: centring, easing off,
+time-sharing gaze cycles) join CEM unless ``planner.candidates`` is off (the paper profile).
+Lane keeping is Table 4's triangle or, the kind's default, a Gaussian about the centre whose std is
+a share of the local width (``preferences.lane_keeping``).
 Pragmatic value per step: speed, acceleration, steering rate, gaze, lane exit, and lane keeping at
 every step (``preferences.lane_keeping_scored = "states"``) or only at on-road steps (the paper's
 preference over observations).  The epistemic value is 0 at off-road steps (the null carries no
@@ -55,8 +59,8 @@ STATE_DIM = 9
 # probabilists' Gauss-Hermite nodes and weights: E f(μ + σ z), z ~ N(0, 1), to 1e-3 for the triangle
 _NODES, _NODE_WEIGHTS = np.polynomial.hermite_e.hermegauss(5)
 _NODE_WEIGHTS = _NODE_WEIGHTS / _NODE_WEIGHTS.sum()
-CENTRE_TIMES = (2.5, 4.0)
-SPEED_DROPS = (0.5,)  # [m/s] candidate slow-downs below the current speed  # [s] the centring candidates' settling times
+CENTRE_TIMES = (2.5, 4.0)  # [s] the centring candidates' settling times
+SPEED_DROPS = (0.5,)  # [m/s] candidate slow-downs below the current speed
 GAZE_LOOKS = (1, 2, 3)  # candidate glances on the road [steps]
 GAZE_AWAYS = (3, 5, 7, 9)  # candidate glances away [steps]
 
@@ -312,8 +316,7 @@ class TimesharingModel:
         """Structured candidates (C, B, H, 3), a prior over policies (pymdp's habit): steering held, or
         back to the lane centre from the belief's mean in each of CENTRE_TIMES
         (:meth:`centre_profile`), with the speed held, returned towards the preferred one or eased off
-        by SPEED_DROPS, and
-        each gaze pattern: always on the road, always away, and time sharing in cycles of
+        by SPEED_DROPS, and each gaze pattern: always on the road, always away, and time sharing in cycles of
         GAZE_LOOKS steps on and GAZE_AWAYS steps away, starting with a look or with a glance away
         (a plan that looks once and never again pays for the end of its horizon, which the next
         decisions would look at anyway).  CEM refines from the best of them and of its own samples."""

@@ -9,7 +9,8 @@ nets and the hand-written bus-stop junction) and seed, one full run, and per run
 - ``offset``: the largest distance [m] from the ego's body centre to the centre line of the lane
   it is on (:func:`sumo_route.lane_on`: sumolib's lane shapes, in a junction the route's internal
   lane there; measured after every step, not read from the route frame's r) outside lane changes
-  (:func:`metrics.changing_lanes`: the target lane differs from the current one), and where
+  (:func:`metrics.changing_lanes` on the lanes' indices across their edges: the target lane differs
+  from the current one), and where
   (frame s [m] and the lane);
 - ``changing``: steps excluded as changing lanes;
 - ``collision``: the world's contact latch (our box check at 3 frames per step, or SUMO's
@@ -80,7 +81,7 @@ class Probe:
     that lane's centre line, and SUMO's collision list."""
 
     def __init__(self):
-        self.s, self.lanes, self.offsets, self.lane_ids = [], [], [], []
+        self.s, self.lanes, self.offsets, self.lane_ids, self.indices = [], [], [], [], []
         self.collisions, self.ego_collisions = 0, 0
 
     def __call__(self, world) -> None:
@@ -91,6 +92,8 @@ class Probe:
         self.lane_ids.append(lane)
         self.offsets.append(offset)
         self.lanes.append(world.ground_truth().lane_centre)
+        index = self.indices[-1] if lane.startswith(":") and self.indices else int(lane.rsplit("_", 1)[1])
+        self.indices.append(index)  # the lane's index across its edge (in a junction: the last edge's)
         found = world.traci.simulation.getCollisions()
         self.collisions += len(found)
         self.ego_collisions += sum(EGO in (c.collider, c.victim) for c in found)
@@ -112,8 +115,8 @@ def run_one(name: str, seed: int) -> Run:
         out.error = f"{type(err).__name__}: {' '.join(str(err).split())}"[:160]
         return out
     m = traj.metrics
-    offsets, lanes = np.abs(np.array(probe.offsets)), np.array(probe.lanes, dtype=float)
-    changing = changing_lanes(lanes, offsets, width, TOLERANCE)
+    offsets, lanes = np.abs(np.array(probe.offsets)), width * np.array(probe.indices, dtype=float)
+    changing = changing_lanes(lanes, offsets, width, TOLERANCE)  # by the lanes' indices: lanes cross the frame's r where the route changes lanes
     kept = np.where(changing, 0.0, offsets)
     k = int(np.argmax(kept))
     out.reached = bool(end - (probe.s[-1] + EGO_LENGTH / 2.0) <= REACH_MARGIN)

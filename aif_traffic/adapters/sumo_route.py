@@ -10,7 +10,8 @@ Which lane of each edge: the connections are chosen so that the lane the route a
 lane the next connection leaves from wherever the net allows it (fewest lane changes along the
 route), ties going to the rightmost lane (SUMO's ``departLane="first"``).  Where the net needs a
 lane change (arriving on lane 0, turning left from lane 1) the centre line moves from one lane to
-the other over the middle half of that edge (a smoothstep blend of the two centre lines).
+the other between 10 and 90 % of that edge (a smoothstep blend of the two centre lines; the
+driver is told the lane it leaves by, ``route_lane``, and how the lanes cross the frame, ``lane_slopes``).
 
 Frames: SUMO's x, y are the road frame's (x east, y north, SUMO's y is already to the left of
 +x), so the route frame's s runs along the route and r is to its left, as everywhere else.  Lane
@@ -41,6 +42,7 @@ CURVATURE_WINDOW = 2.5  # [m] each side: the curvature is the mean turning rate 
 CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge
 ZONE_PAD = 2.5  # [m] a conflict zone is padded by half a car at both ends
 ZONE_REACH = 20.0  # [m] of the route before and after a junction's internal lanes checked for conflicts
+BLEND_START = 0.1  # where the route changes lanes along an edge, its centre line moves over from this share of the edge to 1 - it
 VCLASS = "passenger"  # the ego's vehicle class: the lanes and connections it may use
 
 
@@ -160,13 +162,14 @@ def densify(shape, spacing: float = SAMPLE) -> np.ndarray:
 
 
 def _blend(start_shape, end_shape) -> np.ndarray:
-    """A centre line moving from one lane to a parallel one over the middle half of their length:
+    """A centre line moving from one lane to a parallel one between ``BLEND_START`` and 1 -
+    ``BLEND_START`` of their length (gently: the lanes cross the frame at a small slope there):
     both sampled at the same fractions of their length, weighted by a smoothstep."""
     a, b = densify(start_shape), densify(end_shape)
     n = max(a.shape[0], b.shape[0])
     u = np.linspace(0.0, 1.0, n)
     resample = lambda p: _along(p, u * _length(p))  # noqa: E731
-    w = np.clip((u - 0.25) / 0.5, 0.0, 1.0)
+    w = np.clip((u - BLEND_START) / (1.0 - 2.0 * BLEND_START), 0.0, 1.0)
     w = w * w * (3.0 - 2.0 * w)
     return (1.0 - w)[:, None] * resample(a) + w[:, None] * resample(b)
 
@@ -316,6 +319,47 @@ def lanes_beside(net, route: SumoRoute, s: float) -> tuple[np.ndarray, float, fl
     return np.array(rows), float(np.median(widths)), float(limit_lane.getSpeed())
 
 
+def lane_slopes(net, route: SumoRoute, s: float, step: float = SAMPLE) -> np.ndarray:
+    """(L,) [m/m] how fast the offset r of each of :func:`lanes_beside`'s rows changes along the
+    route at frame position s (a central difference over ``step`` m each side): 0 but on an edge
+    where the route's centre line moves from the lane it arrives on to the one it leaves by (the
+    lanes cross the frame there, and a driver keeping its lane follows them)."""
+    lanes, _, _ = lanes_beside(net, route, s)
+    piece = route.piece_at(s) if s <= route.end else None
+    if piece is None or piece.internal or not piece.to_lane:
+        return np.zeros(lanes.shape[0])
+    lo, hi = max(s - step, piece.s0), min(s + step, piece.s1)
+    if hi - lo < 1e-6:
+        return np.zeros(lanes.shape[0])
+    ahead, behind = (_lane_offsets(net, route, v, piece) for v in (hi, lo))
+    return (ahead - behind) / (hi - lo)
+
+
+def _lane_offsets(net, route: SumoRoute, s: float, piece: Piece) -> np.ndarray:
+    """Offsets r [m] of the ego-usable lanes of a piece's edge from the route's centre line at s."""
+    x, y, h = route.frame.to_world(s, 0.0)
+    point = np.array([float(x), float(y)])
+    return np.array([_offset(lane, point, float(h)) for lane in passenger_lanes(net.getLane(piece.lane).getEdge())])
+
+
+def route_lane(net, route: SumoRoute, s: float) -> float:
+    """[m] The offset r (+ left) from the route's centre line at frame position s of the centre of
+    the lane the route leaves its edge by (the lane of the connection it takes at the edge's end:
+    ``to_lane`` where the route changes lanes along the edge), as in :func:`lanes_beside`'s rows;
+    NaN where there is no choice: in a junction, past the route's end, on an edge with one lane
+    the ego may use."""
+    if s > route.end:
+        return float("nan")
+    piece = route.pieces[route.piece_index(s)]
+    lane = net.getLane(piece.lane)
+    if piece.internal or len(passenger_lanes(lane.getEdge())) < 2:
+        return float("nan")
+    if not piece.to_lane:
+        return 0.0
+    x, y, h = route.frame.to_world(s, 0.0)
+    return _offset(net.getLane(piece.to_lane), np.array([float(x), float(y)]), float(h))
+
+
 def lane_on(net, route: SumoRoute, s: float, x: float, y: float) -> tuple[str, float]:
     """The lane a body centred at (x, y) [m] at frame position s is on, and its signed distance
     [m] (+ left of the lane's direction) from that lane's centre line (sumolib's shape, not the
@@ -371,4 +415,4 @@ def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
 
 
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lane_on", "lanes_beside", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+           "lane_on", "lane_slopes", "lanes_beside", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

@@ -106,6 +106,7 @@ LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane (bodies' side
 CLEARANCE = (1.0, 0.4)  # [m] (along, across): the gap between bodies the driver keeps
 BRAKING_MARGIN = 1.5  # a road user seen braking is predicted to brake this much harder (it may be braking for what the ego cannot see)
 ZONE_SPEED = 5.0  # [m/s] below this, time in a conflict zone counts as waiting in it
+ZONE_EASE = 0.5  # [m/s^2] ... unless it is pulling away through it (slowing down no more than this)
 PASSING_TIME = 0.3  # [s] a crossing user's body is kept clear of this long before and after it passes
 INTRUSION = 200.0  # [nats per step] at zero gap inside the clearance (a quadratic in the intrusion depth)
 STOP_LINE_DEPTH = 1.0  # [m] along the route: the standing body a red stop line is to the driver
@@ -115,6 +116,7 @@ PRESENT, CROSSES, PX, PY, PVX, PVY = range(SITE_COLUMNS)
 WALKING = 0.2  # [m/s] a pedestrian faster than this is walking: its intent to cross is seen
 PEDESTRIAN_CONFLICT_SPEED = 10.0  # [m/s] a conflict or contact with a pedestrian at this speed costs the full penalty
 LANE_TOLERANCE = 0.3  # [m] from its lane's centre a driver keeping its lane stays within (the ego's lane-keeping check allows 0.5 m)
+ROUTE_LANE = 3.0  # [nats per step] in another lane than the one the route leaves the road by (SUMO: where it has several)
 SWERVE = 3.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lane (a quadratic in the excess)
 CENTRE_DEADBAND = 0.1  # [m], [m/s] closer to the lane centre and slower across it the ego is settled (no return planned)
 CENTRE_OMEGA = 1.5  # [rad/s] of the candidate plans' return to the lane centre (settled in about 3 s)
@@ -144,6 +146,9 @@ class TrafficModel:
         self.lane_width = w.lane_width
         self.lanes = np.array([[0.0, 1.0]])  # (L, 2) centre r, direction; replaced by the observed road
         self.frame = RouteFrame.straight()  # the ego's lane frame; replaced by the observed route
+        self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
+        self.lane_slopes: np.ndarray | None = None  # (L,) d(centre r)/ds of the lanes (None: 0), seen at s = lanes_at
+        self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
         self.curve_std = pref.curve_acceleration_std
         self.junction_dwell = pref.junction_dwell
@@ -240,6 +245,10 @@ class TrafficModel:
             out[:, :EGO_COLUMNS] = [obs.x, obs.vx, obs.ax, obs.y, obs.vy, obs.ay]
         if obs.lanes.shape[0]:
             self.lanes = np.asarray(obs.lanes, dtype=float)
+        self.route_lane = float(obs.route_lane)
+        slopes = np.asarray(obs.lane_slopes, dtype=float)
+        self.lane_slopes = slopes if slopes.shape == self.lanes[:, 0].shape and obs.lanes.shape[0] else None
+        self.lanes_at = float(out[0, X])  # [m] the s the lanes were seen at
         if np.isfinite(obs.lane_width):
             self.lane_width = float(obs.lane_width)
         if self.speed_from_road and np.isfinite(obs.speed_limit) and obs.speed_limit != self.preferences.speed.mean:
@@ -275,20 +284,25 @@ class TrafficModel:
         just beyond the line, across the lane, for this step (it ages out at the next, as the
         hidden-car hypothesis does); an amber one only while the ego can still stop before it at
         half the braking bound, and a red one the ego cannot stop before even at the bound is
-        passed (it is committed).  Written into a free slot, else the farthest road user's."""
+        passed (it is committed).  The body spans the ego's carriageway: every lane of its direction
+        at the ego (``self.lanes``) and a lane's width beyond the outer ones (at least a lane's width
+        each side of the route), so that changing lanes does not lead past a red line or the route's
+        end.  Written into a free slot, else the farthest road user's."""
         if obs.frame_pose is None or not obs.stop_lines.shape[0]:
             return
         f, brake = obs.frame_pose, -self.action_space.low[0]
+        own = np.concatenate([[0.0], self.lanes[self.lanes[:, 1] > 0, 0]])
+        lo, hi = float(own.min()) - self.lane_width, float(own.max()) + self.lane_width
         s = self._slots(particles)
         for k, (line, state) in enumerate(np.asarray(obs.stop_lines, dtype=float)):
             room = line - (f.s + EGO_LENGTH / 2.0)
             if state < 0.5 or room <= 0.0 or max(f.vs, 0.0) ** 2 / (brake if state >= 1.0 else 0.5 * brake) > 2.0 * room:
                 continue
-            x, y, h = self.frame.to_world(line + STOP_LINE_DEPTH / 2.0, 0.0)
+            x, y, h = self.frame.to_world(line + STOP_LINE_DEPTH / 2.0, 0.5 * (lo + hi))
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, 2.0 * self.lane_width, h, 0.0]
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0]
 
     def _place_phantoms(self, particles: np.ndarray, obs: Observation) -> None:
         """The hypothesis of a car hidden in each oncoming lane, held by the particles whose HIDDEN
@@ -528,8 +542,8 @@ class TrafficModel:
         speed = vss  # progress along the route (a sideways drift while standing is no speed gained)
         centripetal = vss * vss * self.frame.curvature_at(ss)  # [m/s^2] felt in a curve (0 on a straight road)
         log_pref = (pref.speed.log_prob(speed) + pref.acceleration.log_prob(ass)
-                    + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs)
-                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss))
+                    + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs, ss)
+                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, ass))
         if preds is not None:
             ux, uy, uvx, uvy, uh = preds
             ego = self.ego_in_road(ss, vss, rs, vrs)
@@ -731,27 +745,46 @@ class TrafficModel:
         close = (lower - extent <= self.time_headway * fastest) & valid[..., None]
         return close.any(axis=(0, 2))
 
-    def zone_log_prob(self, ss: np.ndarray, vss: np.ndarray) -> np.ndarray:
+    def zone_log_prob(self, ss: np.ndarray, vss: np.ndarray, ass: np.ndarray | None = None) -> np.ndarray:
         """``junction_dwell`` · max(0, 1 - v / ``ZONE_SPEED``) at every step the ego's body (its
         length about s) overlaps a conflict zone of the route: waiting or crawling inside one costs,
-        driving through does not (so the cost gives no reason to put off entering); (...) -> (...),
-        0 where the route has none."""
+        driving through does not, and neither does pulling away through it (with the accelerations
+        ``ass``: the steps from which the path slows down no more than ``ZONE_EASE`` while in a zone
+        and is through at the horizon -- out of every zone, or at ``ZONE_SPEED``).  So the cost gives
+        no reason to put off entering: without that exemption an ego standing at a zone's edge (a
+        red light's line) before a long zone with a tight turn would stand there for ever, as every
+        start crawls inside for a while; a path that creeps in and stops pays as before.
+        (...) -> (...), 0 where the route has none."""
         if not self.zones.shape[0]:
             return np.zeros_like(ss)
         half = EGO_LENGTH / 2.0
         inside = np.any((ss[..., None] + half > self.zones[:, 0]) & (ss[..., None] - half < self.zones[:, 1]), axis=-1)
-        return np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
+        cost = np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
+        if ass is None:
+            return cost
+        slows = inside & (ass < -ZONE_EASE)
+        slows_later = np.flip(np.logical_or.accumulate(np.flip(slows, axis=-1), axis=-1), axis=-1)
+        through = (vss[..., -1:] >= ZONE_SPEED) | ~inside[..., -1:]
+        return np.where(through & ~slows_later, 0.0, cost)
 
-    def lane_log_prob(self, ys: np.ndarray) -> np.ndarray:
+    def lane_log_prob(self, ys: np.ndarray, ss: np.ndarray | None = None) -> np.ndarray:
         """Lane keeping around the nearest lane centre, a swerve within the lane, and the road's
         edges: ys (..., H) [m] -> (..., H).
 
         A path that ends (its last step) in the lane it starts in (its first step) keeps lane:
         each of its steps farther than ``LANE_TOLERANCE`` from the centre costs ``SWERVE`` ·
         (excess / 0.1 m)² -- a driver keeping its lane does not edge around what is in it, it
-        brakes; a path that ends in another lane is changing lanes and pays the triangle only."""
+        brakes; a path that ends in another lane is changing lanes and pays the triangle only.
+        Where the world names the lane the route leaves the road by (``Observation.route_lane``:
+        SUMO, on an edge of several lanes), each step in another lane costs ``ROUTE_LANE``: the
+        driver keeps to, or changes into, the lane its turn is made from.  Where the lanes cross
+        the frame (``Observation.lane_slopes``, with the path's s ``ss`` (..., H) [m]), each lane's
+        centre moves along the path at its slope."""
         centres = self.lanes[:, 0]
-        offset = ys[..., None] - centres  # (..., H, L)
+        if ss is not None and self.lane_slopes is not None and np.any(self.lane_slopes):
+            offset = ys[..., None] - (centres + self.lane_slopes * (ss[..., None] - self.lanes_at))
+        else:
+            offset = ys[..., None] - centres  # (..., H, L)
         index = np.abs(offset).argmin(axis=-1)  # (..., H) the nearest lane at each step
         nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
         half = self.lane_width / 2.0
@@ -759,7 +792,11 @@ class TrafficModel:
         tri = Triangular(-half, half, 0.0)
         keeps = index[..., :1] == index[..., -1:]  # (..., 1) no lane change in this path
         excess = np.where(keeps, np.maximum(np.abs(nearest) - LANE_TOLERANCE, 0.0), 0.0)
-        return tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
+        out = tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
+        if np.isfinite(self.route_lane):  # SUMO: the route goes on from one lane of several
+            wanted = int(np.abs(centres - self.route_lane).argmin())
+            out = out - ROUTE_LANE * (index != wanted)
+        return out
 
     def traffic_log_prob(self, ego, ux, uy, uvx, uvy, uh, slots, valid) -> np.ndarray:
         """Collision (graded, once per rollout), clearance and time headway: the ego's road-frame

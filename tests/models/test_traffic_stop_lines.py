@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from aif_traffic.models import make_agent
-from aif_traffic.models.traffic import EGO_COLUMNS, HIDDEN, ID, SLOT_COLUMNS, SLOTS, UX, UY, VALID
+from aif_traffic.models.traffic import EGO_COLUMNS, HIDDEN, ID, SLOT_COLUMNS, SLOTS, UWID, UX, UY, VALID
 from aif_traffic.records import Observation
 from aif_traffic.route import FramePose, RouteFrame
 from aif_traffic.scenario import EGO_LENGTH, scenario_from_dict
@@ -59,3 +59,21 @@ def test_the_driver_stops_before_a_red_line(agent):
         v_new = max(v + action.acceleration * 0.2, 0.0)
         s, v = s + 0.5 * (v + v_new) * 0.2, v_new
     assert v < 0.2 and 75.0 < s + EGO_LENGTH / 2.0 < 80.0
+
+
+def test_a_red_line_spans_every_lane_of_the_ego_s_carriageway(agent):
+    """Three lanes of the ego's direction, the ego on the rightmost: the standing body covers all
+    three and a lane's width beyond (so a lane change does not lead past a red line or the route's
+    end: on a user's three-lane grid the ego pulled out to the third lane at its route's end and
+    drove off the net)."""
+    east = RouteFrame.from_points(np.array([[0.0, 10.0], [200.0, 10.0]]))
+    obs = Observation(**{**_observe(40.0, 10.0, [[80.0, 1.0]]).__dict__, "route": east,
+                         "lanes": np.array([[0.0, 1.0], [3.2, 1.0], [6.4, 1.0]])})
+    particles = agent.model.condition(np.zeros((2, agent.model.state_dim)), obs)
+    slots = particles[0, EGO_COLUMNS:HIDDEN].reshape(SLOTS, SLOT_COLUMNS)
+    (body,) = slots[(slots[:, VALID] > 0.0) & (slots[:, ID] <= -100.0)]
+    assert body[UX] == pytest.approx(80.5)
+    lo, hi = body[UY] - body[UWID] / 2.0, body[UY] + body[UWID] / 2.0  # the frame runs east at y = 10: r = y - 10
+    assert lo == pytest.approx(10.0 - 3.2) and hi == pytest.approx(10.0 + 6.4 + 3.2)
+    (single,) = _bodies(agent, _observe(40.0, 10.0, [[80.0, 1.0]]))  # one lane: as before, a lane's width each side
+    assert single[UY] == pytest.approx(10.0) and single[UWID] == pytest.approx(6.4)

@@ -1,0 +1,107 @@
+"""The traffic model on users' SUMO networks (issue 14): it pulls away through a junction from a
+stop at its edge, keeps to the lane its route turns from and follows lanes that cross its route's
+frame (no simulator needed: the ego's point mass is integrated by hand in the frame)."""
+
+import numpy as np
+import pytest
+
+from aif_traffic.kinematics import step_point_mass
+from aif_traffic.models import make_agent
+from aif_traffic.records import Observation
+from aif_traffic.route import FramePose, RouteFrame
+from aif_traffic.scenario import DT, EGO_LENGTH, scenario_from_dict
+
+EAST = RouteFrame.from_points(np.stack([np.linspace(0.0, 300.0, 301), np.zeros(301)], axis=1))
+
+
+def _right_turn() -> RouteFrame:
+    """60 m east, a right turn of radius 6 m, then 60 m south (points every 0.5 m)."""
+    arc = np.linspace(0.0, np.pi / 2, 20)
+    pts = np.concatenate([np.stack([np.arange(0.0, 60.0, 0.5), np.zeros(120)], axis=1),
+                          np.stack([60.0 + 6.0 * np.sin(arc), -6.0 + 6.0 * np.cos(arc)], axis=1),
+                          np.stack([np.full(120, 66.0), -6.5 - np.arange(0.0, 60.0, 0.5)], axis=1)])
+    frame = RouteFrame.from_points(pts)
+    return frame
+
+
+@pytest.fixture()
+def agent():
+    return make_agent(scenario_from_dict({"name": "lanes", "model": "traffic", "duration": 10.0}), 0)
+
+
+def _observe(frame, state, lanes, **extra) -> Observation:
+    s, vs, r, vr = state
+    x, y, _ = frame.to_world(s, r)
+    return Observation(t=0.0, x=float(x), y=float(y), heading=0.0, speed=vs, vx=vs, vy=vr, ax=0.0, ay=0.0,
+                       lanes=np.asarray(lanes, dtype=float), lane_width=3.2, speed_limit=13.9, route=frame,
+                       frame_pose=FramePose(s=s, vs=vs, as_=0.0, r=r, vr=vr, ar=0.0), **extra)
+
+
+def _drive(agent, frame, state, steps, lanes_at, **extra):
+    """Integrate the ego's point mass in the frame for ``steps`` steps; lanes_at(s) -> (lanes, extra)."""
+    path = []
+    for k in range(steps):
+        lanes, more = lanes_at(state[0])
+        obs = _observe(frame, state, lanes, **extra, **more)
+        if k == 0:
+            agent.reset(obs)
+        action, _ = agent.act(obs)
+        s, vs, _, r, vr, _ = step_point_mass(state[0], state[1], state[2], state[3], action.acceleration,
+                                             action.lateral_acceleration, DT)
+        state = (float(s), float(vs), float(r), float(vr))
+        path.append(state)
+    return np.array(path)
+
+
+def test_the_zone_cost_spares_a_start_through_the_zone_and_not_a_creep_into_it(agent):
+    model = agent.model
+    model.zones = np.array([[60.0, 80.0]])
+    h = 20
+    t = DT * np.arange(1, h + 1)
+    front = 60.0 - EGO_LENGTH / 2.0 - 0.1  # standing with its front at the zone's edge
+    go_a = np.full(h, 1.5)
+    go_v, go_s = 1.5 * t, front + 0.75 * t * t
+    creep_a = np.where(t <= 1.0, 1.0, np.where(t <= 2.0, -1.0, 0.0))
+    creep_v = np.maximum(np.cumsum(creep_a) * DT, 0.0)
+    creep_s = front + np.cumsum(creep_v) * DT
+    assert model.zone_log_prob(go_s, go_v, go_a).sum() == 0.0  # pulling away: it is through at the horizon
+    assert model.zone_log_prob(creep_s, creep_v, creep_a).sum() < -20.0  # creeping in and stopping: it waits there
+    assert model.zone_log_prob(go_s, go_v).sum() < -20.0  # without accelerations: the old per-step cost
+
+
+def test_a_standing_ego_pulls_away_into_a_long_zone_with_a_tight_turn(agent):
+    """Stopped at the edge of a 17 m conflict zone around a right turn of 6 m radius (a user's
+    netgenerate junction with a crossing before it): before, every start cost more in the zone and
+    the curve over the horizon than standing did, and the ego stood there for ever."""
+    frame = _right_turn()
+    zones = np.array([[57.5, 74.5]])
+    path = _drive(agent, frame, (57.5 - EGO_LENGTH / 2.0 - 0.1, 0.0, 0.0, 0.0), 50,
+                  lambda s: ([[0.0, 1.0]], {}), conflict_zones=zones)
+    assert path[-1, 0] > zones[0, 1] + 5.0  # through the turn within 10 s
+    assert np.abs(path[:, 2]).max() < 0.5
+
+
+def test_the_ego_changes_into_the_lane_its_route_turns_from(agent):
+    """Two lanes; the route leaves the road by the left one (route_lane 3.2 m): the ego, on the
+    right one, changes over and stays; with no route lane it stays where it is."""
+    two = [[0.0, 1.0], [3.2, 1.0]]
+    path = _drive(agent, EAST, (10.0, 10.0, 0.0, 0.0), 40, lambda s: (two, {}), route_lane=3.2)
+    assert abs(path[-1, 2] - 3.2) < 0.3 and abs(path[-1, 3]) < 0.3
+    agent2 = make_agent(agent.model.scenario, 0)
+    path = _drive(agent2, EAST, (10.0, 10.0, 0.0, 0.0), 40, lambda s: (two, {}))
+    assert np.abs(path[:, 2]).max() < 0.3
+
+
+def test_the_ego_follows_a_lane_that_crosses_the_frame(agent):
+    """The route's centre line moves 3.2 m to the left over 60 m (SUMO: the route changes lanes
+    along an edge) while the ego stays in the left lane: in the frame that lane comes towards
+    r = 0 at the slope given; the ego follows it within 0.5 m."""
+    def lanes_at(s):
+        u = np.clip((s - 30.0) / 60.0, 0.0, 1.0)
+        w, dw = u * u * (3.0 - 2.0 * u), (6.0 * u * (1.0 - u)) / 60.0 if 0.0 < u < 1.0 else 0.0
+        offset = 3.2 * (1.0 - w)
+        return [[offset - 3.2, 1.0], [offset, 1.0]], {"lane_slopes": np.array([-3.2 * dw, -3.2 * dw]),
+                                                      "route_lane": offset}
+    path = _drive(agent, EAST, (10.0, 12.0, 3.2, 0.0), 50, lanes_at)
+    lane = np.array([lanes_at(s)[0][1][0] for s in path[:, 0]])
+    assert path[-1, 0] > 100.0 and np.abs(path[:, 2] - lane).max() < 0.5

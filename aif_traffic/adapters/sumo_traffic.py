@@ -55,7 +55,6 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vt
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
-CRAB = 0.5  # the ego's sideways speed in its route's frame is at most this share of its forward speed
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
@@ -195,18 +194,12 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
 
     # -- the ego --------------------------------------------------------------------------------
     def _advance(self, action: Action) -> None:
-        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact;
-        its sideways speed held to ``CRAB`` times its forward speed: a car standing at its route's
-        end, or in a queue, does not slide across its lane), and whether its front crossed a red
-        stop line on the way."""
+        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact),
+        and whether its front crossed a red stop line on the way."""
         s, vs, r, vr = self.state
         a_s, a_r = (-vs / DT, -vr / DT) if self._collided else (action.acceleration, action.lateral_acceleration)
         red = [line for line, state in self._lights(s) if state >= 1.0]
-        r0, vr0 = r, vr
         s, vs, a_s, r, vr, a_r = step_point_mass(s, vs, r, vr, a_s, a_r, DT)
-        if abs(vr) > CRAB * vs:  # a car does not move sideways faster than it moves on (not at all standing)
-            vr = float(np.clip(vr, -CRAB * vs, CRAB * vs))
-            r, a_r = r0 + 0.5 * (vr0 + vr) * DT, (vr - vr0) / DT
         front0, front1 = self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0
         self._red_run = any(front0 <= line < front1 for line in red)
         self.red_light_runs += int(self._red_run)

@@ -1,6 +1,6 @@
 """Users' networks on the traffic model's SUMO world (issue 14): what broke on netgenerate nets
-not written here -- the lanes the route must change between, and a standing ego sliding across
-its lane -- each on a small net made at test time."""
+not written here -- the lanes the route must change between -- on a small net made at test time
+(the driver's side: tests/models/test_traffic_route_lanes.py)."""
 
 from __future__ import annotations
 
@@ -10,12 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from aif_traffic.adapters import make_world
 from aif_traffic.adapters.sumo_net import read_net
 from aif_traffic.adapters.sumo_route import build_route, lane_slopes, lanes_beside, route_lane
-from aif_traffic.records import Action
-from aif_traffic.scenario import load_scenario
-from tests.conftest import SCENARIOS
 
 pytest.importorskip("libsumo")
 sumo = pytest.importorskip("sumo")
@@ -24,12 +20,11 @@ BIN = Path(sumo.SUMO_HOME) / "bin"
 
 @pytest.fixture(scope="module")
 def two_lanes(tmp_path_factory) -> Path:
-    """A 3 x 3 netgenerate grid, two 3.2 m lanes a direction, and a .sumocfg naming it."""
+    """A 3 x 3 netgenerate grid, two 3.2 m lanes a direction."""
     folder = tmp_path_factory.mktemp("two_lanes")
     subprocess.run([str(BIN / "netgenerate"), "--grid", "--grid.number", "3", "--grid.length", "100", "-L", "2",
                     "--default.lanewidth", "3.2", "--no-turnarounds", "true", "-o", "two.net.xml"],
                    cwd=folder, check=True, capture_output=True)
-    (folder / "two.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input></configuration>')
     return folder
 
 
@@ -57,23 +52,3 @@ def test_the_driver_is_told_the_lane_its_route_turns_from_and_how_the_lanes_cros
     assert route_lane(net, route, middle.s1 - 0.05 * length) == pytest.approx(0.0, abs=0.05)  # the frame is in it
     slope = lane_slopes(net, route, middle.s0 + 0.5 * length)
     assert slope == pytest.approx([-1.5 * 3.2 / (0.8 * length)] * 2, rel=0.05)  # the smoothstep's steepest
-
-
-def test_a_standing_ego_does_not_slide_across_its_lane(two_lanes):
-    """Standing (depart speed 0, no forward acceleration), a full lateral command moves the ego
-    nowhere; moving at 2 m/s, it moves across at most 1 m/s."""
-    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
-                             [f'world.sumo_config="{two_lanes / "two.sumocfg"}"', 'ego.route=""',
-                              'ego.edges=["A1B1", "B1B2"]', "world.sumo_warmup=0.0", "ego.depart_speed=0.0"])
-    world = make_world(scenario)
-    try:
-        world.reset(0)
-        for _ in range(5):
-            world.step(Action(acceleration=0.0, lateral_acceleration=2.0))
-        assert world.state[2] == 0.0 and world.state[3] == 0.0  # r, vr
-        world.state[1] = 2.0
-        for _ in range(5):
-            world.step(Action(acceleration=0.0, lateral_acceleration=2.0))
-        assert 0.0 < world.state[3] <= 1.0 + 1e-9 and world.state[2] <= 1.0
-    finally:
-        world.close()

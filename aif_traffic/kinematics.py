@@ -22,6 +22,21 @@ def step_point_mass(x, vx, y, vy, ax, ay, dt):
     return x + 0.5 * (vx + vx_new) * dt, vx_new, ax_eff, y + 0.5 * (vy + vy_new) * dt, vy_new, ay
 
 
+CRAB = 0.5  # a car's sideways speed is at most this share of its forward speed (none standing)
+
+
+def step_car_mass(x, vx, y, vy, ax, ay, dt, crab: float = CRAB):
+    """:func:`step_point_mass` for a car: its sideways speed after the step held within ``crab``
+    times its forward speed then (a car does not slide across its lane standing, nor crab faster
+    than it rolls on), its sideways position integrating the held speed.  The traffic model's
+    driver and the SUMO traffic world both move the ego this way.  Returns as step_point_mass,
+    ay the realised sideways acceleration."""
+    x_new, vx_new, ax_eff, _, vy_free, _ = step_point_mass(x, vx, y, vy, ax, ay, dt)
+    limit = crab * vx_new
+    vy_new = np.clip(vy_free, -limit, limit)
+    return x_new, vx_new, ax_eff, y + 0.5 * (vy + vy_new) * dt, vy_new, (vy_new - vy) / dt
+
+
 WHEELBASE = 2.5  # [m], kinematic bicycle of Scenario 2
 
 

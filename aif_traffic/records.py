@@ -87,11 +87,13 @@ class Observation:
     stop_lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (K, 2) [s [m] along the route, state: 1 red, 0.5 amber, 0 green] of the stop lines ahead (SUMO: traffic lights; the route's end, always 1)
     approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream (traffic worlds with a route)
     approach_visible: tuple[np.ndarray, ...] = ()  # per approach (n,) bool: its points in line of sight now
-    lane_slopes: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (L,) d(centre)/ds of each of lanes' rows at the ego [m/m] (SUMO: where the route's centre line moves across lanes along an edge; empty: 0)
+    lane_ahead: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (L, K+1) [m] each of lanes' rows' centre offset at s_k = s + k * LANE_AHEAD_STEP along the route ahead (SUMO: where the route's centre line moves across lanes along an edge; empty: the lanes run parallel to it)
+    lanes_end: float = float("nan")  # [m] s along the route where lanes end (SUMO: the junction ahead; NaN: unknown)
     route_lane: float = float("nan")  # [m] centre offset (one of lanes' rows) of the lane the route leaves the ego's road by (SUMO, several lanes; NaN: any lane)
 
 
 NAN = float("nan")
+LANE_AHEAD_STEP = 5.0  # [m] between the samples of Observation.lane_ahead
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ lane the next connection leaves from wherever the net allows it (fewest lane cha
 route), ties going to the rightmost lane (SUMO's ``departLane="first"``).  Where the net needs a
 lane change (arriving on lane 0, turning left from lane 1) the centre line moves from one lane to
 the other between 10 and 90 % of that edge (a smoothstep blend of the two centre lines; the
-driver is told the lane it leaves by, ``route_lane``, and how the lanes cross the frame, ``lane_slopes``).
+driver is told the lane it leaves by, ``route_lane``, and where the lanes cross the frame ahead, ``lane_ahead``).
 
 Frames: SUMO's x, y are the road frame's (x east, y north, SUMO's y is already to the left of
 +x), so the route frame's s runs along the route and r is to its left, as everywhere else.  Lane
@@ -319,20 +319,17 @@ def lanes_beside(net, route: SumoRoute, s: float) -> tuple[np.ndarray, float, fl
     return np.array(rows), float(np.median(widths)), float(limit_lane.getSpeed())
 
 
-def lane_slopes(net, route: SumoRoute, s: float, step: float = SAMPLE) -> np.ndarray:
-    """(L,) [m/m] how fast the offset r of each of :func:`lanes_beside`'s rows changes along the
-    route at frame position s (a central difference over ``step`` m each side): 0 but on an edge
-    where the route's centre line moves from the lane it arrives on to the one it leaves by (the
-    lanes cross the frame there, and a driver keeping its lane follows them)."""
-    lanes, _, _ = lanes_beside(net, route, s)
+def lane_ahead(net, route: SumoRoute, s: float, step: float, samples: int) -> np.ndarray:
+    """(L, samples + 1) [m]: the offset r of each of :func:`lanes_beside`'s rows from the route's
+    centre line at s + k * step (k = 0 .. samples; held at the edge's end beyond it) where the
+    route's centre line moves from the lane it arrives on to the one it leaves by along the edge at
+    s (the lanes cross the frame there, and a driver keeping its lane follows them); (0, 0) where
+    they run parallel to it (every other edge, a junction, past the route's end)."""
     piece = route.piece_at(s) if s <= route.end else None
     if piece is None or piece.internal or not piece.to_lane:
-        return np.zeros(lanes.shape[0])
-    lo, hi = max(s - step, piece.s0), min(s + step, piece.s1)
-    if hi - lo < 1e-6:
-        return np.zeros(lanes.shape[0])
-    ahead, behind = (_lane_offsets(net, route, v, piece) for v in (hi, lo))
-    return (ahead - behind) / (hi - lo)
+        return np.zeros((0, 0))
+    at = np.minimum(s + step * np.arange(samples + 1), piece.s1)
+    return np.stack([_lane_offsets(net, route, float(v), piece) for v in at], axis=1)
 
 
 def _lane_offsets(net, route: SumoRoute, s: float, piece: Piece) -> np.ndarray:
@@ -358,6 +355,15 @@ def route_lane(net, route: SumoRoute, s: float) -> float:
         return 0.0
     x, y, h = route.frame.to_world(s, 0.0)
     return _offset(net.getLane(piece.to_lane), np.array([float(x), float(y)]), float(h))
+
+
+def lanes_end(route: SumoRoute, s: float) -> float:
+    """[m] The frame's s where the lanes of the edge at s end (the junction or the route's end
+    ahead); NaN in a junction or past the route's end."""
+    if s > route.end:
+        return float("nan")
+    piece = route.piece_at(s)
+    return float("nan") if piece.internal else float(piece.s1)
 
 
 def lane_on(net, route: SumoRoute, s: float, x: float, y: float) -> tuple[str, float]:
@@ -415,4 +421,4 @@ def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
 
 
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lane_on", "lane_slopes", "lanes_beside", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+           "lane_ahead", "lane_on", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

@@ -44,10 +44,10 @@ from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
-from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_curvature, lane_slopes, lanes_beside, route_lane
+from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lanes_beside, lanes_end, route_lane
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
-from aif_traffic.kinematics import step_point_mass
-from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
+from aif_traffic.kinematics import step_car_mass
+from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
 from aif_traffic.route import FramePose
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vtype_ids
@@ -55,6 +55,7 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vt
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
+LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
@@ -194,12 +195,13 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
 
     # -- the ego --------------------------------------------------------------------------------
     def _advance(self, action: Action) -> None:
-        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact),
-        and whether its front crossed a red stop line on the way."""
+        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact;
+        :func:`kinematics.step_car_mass`: it does not slide across its lane standing), and whether
+        its front crossed a red stop line on the way."""
         s, vs, r, vr = self.state
         a_s, a_r = (-vs / DT, -vr / DT) if self._collided else (action.acceleration, action.lateral_acceleration)
         red = [line for line, state in self._lights(s) if state >= 1.0]
-        s, vs, a_s, r, vr, a_r = step_point_mass(s, vs, r, vr, a_s, a_r, DT)
+        s, vs, a_s, r, vr, a_r = step_car_mass(s, vs, r, vr, a_s, a_r, DT)
         front0, front1 = self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0
         self._red_run = any(front0 <= line < front1 for line in red)
         self.red_light_runs += int(self._red_run)
@@ -342,7 +344,8 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             lane_exit=self._off_road(float(self.state[2]), lanes, self._half_width(width)), road_users=users,
             lanes=lanes, lane_width=width, speed_limit=limit, lane_visibility=np.zeros(0), route=self.route.frame,
             frame_pose=self.frame_pose(), conflict_zones=self.route.conflict_zones, stop_lines=lines,
-            lane_slopes=lane_slopes(self.net, self.route, float(self.state[0])),
+            lane_ahead=lane_ahead(self.net, self.route, float(self.state[0]), LANE_AHEAD_STEP, LANE_AHEAD_SAMPLES),
+            lanes_end=lanes_end(self.route, float(self.state[0])),
             route_lane=route_lane(self.net, self.route, float(self.state[0])))
 
     def lead(self) -> tuple[float, float]:

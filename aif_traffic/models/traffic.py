@@ -86,12 +86,12 @@ from aif_traffic import geometry
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, GradedConflict, Triangular
 from aif_traffic.compiled import use_compiled
-from aif_traffic.kinematics import step_point_mass
+from aif_traffic.kinematics import CRAB, step_car_mass
 from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
 from aif_traffic.models.traffic_kernel import site_paths
-from aif_traffic.records import Action, Observation, RoadUser
+from aif_traffic.records import LANE_AHEAD_STEP, Action, Observation, RoadUser
 from aif_traffic.route import RouteFrame
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
@@ -147,7 +147,8 @@ class TrafficModel:
         self.lanes = np.array([[0.0, 1.0]])  # (L, 2) centre r, direction; replaced by the observed road
         self.frame = RouteFrame.straight()  # the ego's lane frame; replaced by the observed route
         self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
-        self.lane_slopes: np.ndarray | None = None  # (L,) d(centre r)/ds of the lanes (None: 0), seen at s = lanes_at
+        self.lanes_end = float("nan")  # [m] s where the lanes seen end (the junction ahead; NaN: unknown)
+        self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
         self.curve_std = pref.curve_acceleration_std
@@ -216,8 +217,8 @@ class TrafficModel:
         """The ego by its point mass, each road user one step along its prediction; a slot not
         refreshed by an observation ages (column VALID counts down from MEMORY in seconds)."""
         out = particles.copy()
-        x, vx, ax, y, vy, ay = step_point_mass(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
-                                               action[0], action[1], self.dt)
+        x, vx, ax, y, vy, ay = step_car_mass(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
+                                             action[0], action[1], self.dt)
         out[:, X], out[:, VX], out[:, AX], out[:, Y], out[:, VY], out[:, AY] = x, vx, ax, y, vy, ay
         s = self._slots(out)
         ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UAX],
@@ -245,9 +246,9 @@ class TrafficModel:
             out[:, :EGO_COLUMNS] = [obs.x, obs.vx, obs.ax, obs.y, obs.vy, obs.ay]
         if obs.lanes.shape[0]:
             self.lanes = np.asarray(obs.lanes, dtype=float)
-        self.route_lane = float(obs.route_lane)
-        slopes = np.asarray(obs.lane_slopes, dtype=float)
-        self.lane_slopes = slopes if slopes.shape == self.lanes[:, 0].shape and obs.lanes.shape[0] else None
+        self.route_lane, self.lanes_end = float(obs.route_lane), float(obs.lanes_end)
+        ahead = np.asarray(obs.lane_ahead, dtype=float)
+        self.lane_ahead = ahead if ahead.ndim == 2 and ahead.shape[0] == self.lanes.shape[0] and ahead.size else None
         self.lanes_at = float(out[0, X])  # [m] the s the lanes were seen at
         if np.isfinite(obs.lane_width):
             self.lane_width = float(obs.lane_width)
@@ -618,7 +619,7 @@ class TrafficModel:
             groups[:, :, t] = rep
             action = tree[rows, branch_of[rep], t]  # (M, P, 2)
             applied[:, :, t] = action
-            s, vs, a_s, r, vr, _ = step_point_mass(s, vs, r, vr, action[..., 0], action[..., 1], self.dt)
+            s, vs, a_s, r, vr, _ = step_car_mass(s, vs, r, vr, action[..., 0], action[..., 1], self.dt)
             ss[:, :, t], vss[:, :, t], ass[:, :, t], rs[:, :, t], vrs[:, :, t] = s, vs, a_s, r, vr
             if n_obs:
                 x, y, _ = self.frame.to_world(s, r)
@@ -705,19 +706,24 @@ class TrafficModel:
                 + pref.pedestrian_contact.log_prob(_first(touch), speed, lateness))
 
     def ego_paths(self, ego: np.ndarray, plans: np.ndarray):
-        """The point mass of :func:`kinematics.step_point_mass` under (M, H, 2) plans, in closed form:
-        the forward speed is the running sum of the commands floored at 0 (the Lindley recursion
+        """The point mass of :func:`kinematics.step_car_mass` under (M, H, 2) plans: the forward
+        speed in closed form, the running sum of the commands floored at 0 (the Lindley recursion
         v_t = max(v_(t-1) + a_t dt, 0) is S_t - min(0, min_(s<=t) S_s)), positions the trapezoidal
-        sums.  Returns x, vx, ax (realised), y, vy, each (M, 1, H)."""
+        sums; the sideways speed step by step, held within ``CRAB`` times the forward speed.
+        Returns x, vx, ax (realised), y, vy, each (M, 1, H)."""
         dt = self.dt
         walk = ego[VX] + dt * np.cumsum(plans[..., 0], axis=1)  # (M, H)
         vx = walk - np.minimum(np.minimum.accumulate(walk, axis=1), 0.0)
         vx_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VX]), vx[:, :-1]], axis=1)
         ax = (vx - vx_prev) / dt
         x = ego[X] + np.cumsum(0.5 * (vx_prev + vx) * dt, axis=1)
-        vy = ego[VY] + dt * np.cumsum(plans[..., 1], axis=1)
-        vy_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VY]), vy[:, :-1]], axis=1)
-        y = ego[Y] + np.cumsum(0.5 * (vy_prev + vy) * dt, axis=1)
+        vy, y = np.empty_like(vx), np.empty_like(vx)
+        v_prev, y_prev = np.full(plans.shape[0], float(ego[VY])), np.full(plans.shape[0], float(ego[Y]))
+        for t in range(plans.shape[1]):
+            limit = CRAB * vx[:, t]
+            vy[:, t] = np.clip(v_prev + dt * plans[:, t, 1], -limit, limit)
+            y[:, t] = y_prev + 0.5 * (v_prev + vy[:, t]) * dt
+            v_prev, y_prev = vy[:, t], y[:, t]
         return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
 
     def ego_in_road(self, ss, vss, rs, vrs) -> tuple[np.ndarray, ...]:
@@ -777,24 +783,37 @@ class TrafficModel:
         brakes; a path that ends in another lane is changing lanes and pays the triangle only.
         Where the world names the lane the route leaves the road by (``Observation.route_lane``:
         SUMO, on an edge of several lanes), each step in another lane costs ``ROUTE_LANE``: the
-        driver keeps to, or changes into, the lane its turn is made from.  Where the lanes cross
-        the frame (``Observation.lane_slopes``, with the path's s ``ss`` (..., H) [m]), each lane's
-        centre moves along the path at its slope."""
+        driver keeps to, or changes into, the lane its turn is made from; and a path that starts in
+        that lane keeps lane (a path drifting out of it at the horizon's end is no lane change).  Where the lanes cross
+        the frame (``Observation.lane_ahead``, with the path's s ``ss`` (..., H) [m]), each lane's
+        centre moves along the path as the world says it does ahead.  Where the world also says where the road's lanes
+        end (``Observation.lanes_end``: the s of the junction ahead), a step with the body's front
+        beyond it has the route's lane alone, so the driver does not pull out into a lane that ends
+        at a junction (to go round a pedestrian on the crossing) nor enter the junction out of it."""
         centres = self.lanes[:, 0]
-        if ss is not None and self.lane_slopes is not None and np.any(self.lane_slopes):
-            offset = ys[..., None] - (centres + self.lane_slopes * (ss[..., None] - self.lanes_at))
+        if ss is not None and self.lane_ahead is not None:
+            k = (ss - self.lanes_at) / LANE_AHEAD_STEP  # (..., H) in samples ahead
+            grid = np.arange(self.lane_ahead.shape[1])
+            moving = np.stack([np.interp(k, grid, row) for row in self.lane_ahead], axis=-1)  # (..., H, L)
+            offset = ys[..., None] - moving
         else:
             offset = ys[..., None] - centres  # (..., H, L)
         index = np.abs(offset).argmin(axis=-1)  # (..., H) the nearest lane at each step
-        nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
         half = self.lane_width / 2.0
-        outside = (ys > centres.max() + half) | (ys < centres.min() - half)
+        wanted = int(np.abs(centres - self.route_lane).argmin()) if np.isfinite(self.route_lane) else -1
+        beyond = np.zeros(index.shape, dtype=bool)
+        if wanted >= 0 and ss is not None and np.isfinite(self.lanes_end):
+            beyond = np.broadcast_to(ss + EGO_LENGTH / 2.0 > self.lanes_end, index.shape)
+            index = np.where(beyond, wanted, index)
+        nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
+        outside = np.where(beyond, np.abs(nearest) > half, (ys > centres.max() + half) | (ys < centres.min() - half))
         tri = Triangular(-half, half, 0.0)
         keeps = index[..., :1] == index[..., -1:]  # (..., 1) no lane change in this path
+        if wanted >= 0:  # a path that starts in the route's lane keeps it (it does not drift out of it at the horizon)
+            keeps = keeps | (index[..., :1] == wanted)
         excess = np.where(keeps, np.maximum(np.abs(nearest) - LANE_TOLERANCE, 0.0), 0.0)
         out = tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
-        if np.isfinite(self.route_lane):  # SUMO: the route goes on from one lane of several
-            wanted = int(np.abs(centres - self.route_lane).argmin())
+        if wanted >= 0:  # SUMO: the route goes on from one lane of several
             out = out - ROUTE_LANE * (index != wanted)
         return out
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from aif_traffic.adapters.sumo_net import read_net
-from aif_traffic.adapters.sumo_route import build_route, lane_slopes, lanes_beside, route_lane
+from aif_traffic.adapters.sumo_route import build_route, lane_ahead, lanes_beside, lanes_end, route_lane
 
 pytest.importorskip("libsumo")
 sumo = pytest.importorskip("sumo")
@@ -30,13 +30,15 @@ def two_lanes(tmp_path_factory) -> Path:
 
 def test_the_driver_is_told_the_lane_its_route_turns_from_and_how_the_lanes_cross_the_frame(two_lanes):
     """East, right at B1 onto lane 0 of B1B0, left at B0 from its lane 1: along B1B0 the frame moves
-    over (10 to 90 % of the edge); route_lane is lane 1's offset there and the lanes' slopes are
-    their offsets' change along s (0 off that edge, NaN in a junction)."""
+    over (10 to 90 % of the edge); route_lane is lane 1's offset there, lane_ahead the lanes' offsets
+    farther on (none where the lanes run parallel to the frame), lanes_end the edge's end (NaN in
+    a junction)."""
     net = read_net(two_lanes / "two.net.xml", internal=True)
     route = build_route(net, ["A1B1", "B1B0", "B0C0"])
     first, middle = [p for p in route.pieces if not p.internal][:2]
     assert route_lane(net, route, 0.5 * (first.s0 + first.s1)) == 0.0  # no change needed: its own lane
-    assert np.all(lane_slopes(net, route, 0.5 * (first.s0 + first.s1)) == 0.0)
+    assert lane_ahead(net, route, 0.5 * (first.s0 + first.s1), 5.0, 16).shape == (0, 0)  # parallel lanes
+    assert lanes_end(route, 0.5 * (first.s0 + first.s1)) == first.s1  # its lanes end at B1
     junction = next(p for p in route.pieces if p.internal)
     assert np.isnan(route_lane(net, route, 0.5 * (junction.s0 + junction.s1)))
     length = middle.s1 - middle.s0
@@ -45,10 +47,13 @@ def test_the_driver_is_told_the_lane_its_route_turns_from_and_how_the_lanes_cros
         rows, _, _ = lanes_beside(net, route, s)
         lane1 = rows[1, 0]  # lanes right to left: lane 1 is the one B0's left turn leaves from
         assert route_lane(net, route, s) == pytest.approx(lane1, abs=1e-6)
-        ahead, _, _ = lanes_beside(net, route, s + 0.5)
-        behind, _, _ = lanes_beside(net, route, s - 0.5)
-        assert lane_slopes(net, route, s) == pytest.approx((ahead[:, 0] - behind[:, 0]) / 1.0, abs=2e-3)
+        ahead = lane_ahead(net, route, s, 5.0, 16)
+        assert ahead.shape == (2, 17) and ahead[:, 0] == pytest.approx(rows[:, 0], abs=1e-6)
+        for k in (3, 8):  # 15 and 40 m on: where those lanes are then
+            if s + 5.0 * k < middle.s1:
+                later, _, _ = lanes_beside(net, route, s + 5.0 * k)
+                assert ahead[:, k] == pytest.approx(later[:, 0], abs=1e-6)
+        assert ahead[:, -1] == pytest.approx(lane_ahead(net, route, middle.s1 - 1e-3, 5.0, 0)[:, 0], abs=1e-2)  # held at the end
     assert route_lane(net, route, middle.s0 + 0.05 * length) == pytest.approx(3.2, abs=0.05)  # still to the left
     assert route_lane(net, route, middle.s1 - 0.05 * length) == pytest.approx(0.0, abs=0.05)  # the frame is in it
-    slope = lane_slopes(net, route, middle.s0 + 0.5 * length)
-    assert slope == pytest.approx([-1.5 * 3.2 / (0.8 * length)] * 2, rel=0.05)  # the smoothstep's steepest
+    assert np.isnan(lanes_end(route, 0.5 * (junction.s0 + junction.s1)))

@@ -7,7 +7,7 @@ import pytest
 
 from aif_traffic.kinematics import step_point_mass
 from aif_traffic.models import make_agent
-from aif_traffic.records import Observation
+from aif_traffic.records import LANE_AHEAD_STEP, Observation
 from aif_traffic.route import FramePose, RouteFrame
 from aif_traffic.scenario import DT, EGO_LENGTH, scenario_from_dict
 
@@ -95,13 +95,15 @@ def test_the_ego_changes_into_the_lane_its_route_turns_from(agent):
 def test_the_ego_follows_a_lane_that_crosses_the_frame(agent):
     """The route's centre line moves 3.2 m to the left over 60 m (SUMO: the route changes lanes
     along an edge) while the ego stays in the left lane: in the frame that lane comes towards
-    r = 0 at the slope given; the ego follows it within 0.5 m."""
-    def lanes_at(s):
+    r = 0 as lane_ahead says; the ego follows it within 0.5 m (without lane_ahead it lagged 1.1 m)."""
+    def offset(s):
         u = np.clip((s - 30.0) / 60.0, 0.0, 1.0)
-        w, dw = u * u * (3.0 - 2.0 * u), (6.0 * u * (1.0 - u)) / 60.0 if 0.0 < u < 1.0 else 0.0
-        offset = 3.2 * (1.0 - w)
-        return [[offset - 3.2, 1.0], [offset, 1.0]], {"lane_slopes": np.array([-3.2 * dw, -3.2 * dw]),
-                                                      "route_lane": offset}
+        return 3.2 * (1.0 - u * u * (3.0 - 2.0 * u))
+
+    def lanes_at(s):
+        ahead = offset(s + LANE_AHEAD_STEP * np.arange(17))
+        return [[offset(s) - 3.2, 1.0], [offset(s), 1.0]], {"lane_ahead": np.stack([ahead - 3.2, ahead]),
+                                                            "route_lane": offset(s)}
     path = _drive(agent, EAST, (10.0, 12.0, 3.2, 0.0), 50, lanes_at)
-    lane = np.array([lanes_at(s)[0][1][0] for s in path[:, 0]])
+    lane = np.array([offset(s) for s in path[:, 0]])
     assert path[-1, 0] > 100.0 and np.abs(path[:, 2] - lane).max() < 0.5

@@ -86,7 +86,7 @@ from aif_traffic import geometry
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, GradedConflict, Triangular
 from aif_traffic.compiled import use_compiled
-from aif_traffic.kinematics import CRAB, step_car_mass
+from aif_traffic.kinematics import CRAB, step_car_mass, step_point_mass
 from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
@@ -148,6 +148,8 @@ class TrafficModel:
         self.frame = RouteFrame.straight()  # the ego's lane frame; replaced by the observed route
         self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
         self.lanes_end = float("nan")  # [m] s where the lanes seen end (the junction ahead; NaN: unknown)
+        # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
+        self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -213,12 +215,19 @@ class TrafficModel:
         """(N, SLOTS, SLOT_COLUMNS) view of the road-user slots."""
         return particles[:, EGO_COLUMNS:HIDDEN].reshape(particles.shape[0], SLOTS, SLOT_COLUMNS)
 
+    def _step_ego(self, x, vx, y, vy, ax, ay):
+        """One step of the ego as the world moves it: :func:`kinematics.step_car_mass` on SUMO (the
+        SUMO traffic world's), :func:`kinematics.step_point_mass` on highway-env (TrafficEgo's)."""
+        if self.crab is None:
+            return step_point_mass(x, vx, y, vy, ax, ay, self.dt)
+        return step_car_mass(x, vx, y, vy, ax, ay, self.dt, self.crab)
+
     def propagate(self, particles: np.ndarray, action: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """The ego by its point mass, each road user one step along its prediction; a slot not
         refreshed by an observation ages (column VALID counts down from MEMORY in seconds)."""
         out = particles.copy()
-        x, vx, ax, y, vy, ay = step_car_mass(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
-                                             action[0], action[1], self.dt)
+        x, vx, ax, y, vy, ay = self._step_ego(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
+                                              action[0], action[1])
         out[:, X], out[:, VX], out[:, AX], out[:, Y], out[:, VY], out[:, AY] = x, vx, ax, y, vy, ay
         s = self._slots(out)
         ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UAX],
@@ -619,7 +628,7 @@ class TrafficModel:
             groups[:, :, t] = rep
             action = tree[rows, branch_of[rep], t]  # (M, P, 2)
             applied[:, :, t] = action
-            s, vs, a_s, r, vr, _ = step_car_mass(s, vs, r, vr, action[..., 0], action[..., 1], self.dt)
+            s, vs, a_s, r, vr, _ = self._step_ego(s, vs, r, vr, action[..., 0], action[..., 1])
             ss[:, :, t], vss[:, :, t], ass[:, :, t], rs[:, :, t], vrs[:, :, t] = s, vs, a_s, r, vr
             if n_obs:
                 x, y, _ = self.frame.to_world(s, r)
@@ -706,10 +715,11 @@ class TrafficModel:
                 + pref.pedestrian_contact.log_prob(_first(touch), speed, lateness))
 
     def ego_paths(self, ego: np.ndarray, plans: np.ndarray):
-        """The point mass of :func:`kinematics.step_car_mass` under (M, H, 2) plans: the forward
-        speed in closed form, the running sum of the commands floored at 0 (the Lindley recursion
-        v_t = max(v_(t-1) + a_t dt, 0) is S_t - min(0, min_(s<=t) S_s)), positions the trapezoidal
-        sums; the sideways speed step by step, held within ``CRAB`` times the forward speed.
+        """The ego of :meth:`_step_ego` under (M, H, 2) plans: the forward speed in closed form, the
+        running sum of the commands floored at 0 (the Lindley recursion v_t = max(v_(t-1) + a_t dt,
+        0) is S_t - min(0, min_(s<=t) S_s)), positions the trapezoidal sums; the sideways speed in
+        closed form too (highway-env's point mass), or on SUMO step by step, held within ``crab``
+        times the forward speed.
         Returns x, vx, ax (realised), y, vy, each (M, 1, H)."""
         dt = self.dt
         walk = ego[VX] + dt * np.cumsum(plans[..., 0], axis=1)  # (M, H)
@@ -717,10 +727,15 @@ class TrafficModel:
         vx_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VX]), vx[:, :-1]], axis=1)
         ax = (vx - vx_prev) / dt
         x = ego[X] + np.cumsum(0.5 * (vx_prev + vx) * dt, axis=1)
+        if self.crab is None:  # highway-env: the point mass, in closed form
+            vy = ego[VY] + dt * np.cumsum(plans[..., 1], axis=1)
+            vy_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VY]), vy[:, :-1]], axis=1)
+            y = ego[Y] + np.cumsum(0.5 * (vy_prev + vy) * dt, axis=1)
+            return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
         vy, y = np.empty_like(vx), np.empty_like(vx)
         v_prev, y_prev = np.full(plans.shape[0], float(ego[VY])), np.full(plans.shape[0], float(ego[Y]))
         for t in range(plans.shape[1]):
-            limit = CRAB * vx[:, t]
+            limit = self.crab * vx[:, t]
             vy[:, t] = np.clip(v_prev + dt * plans[:, t, 1], -limit, limit)
             y[:, t] = y_prev + 0.5 * (v_prev + vy[:, t]) * dt
             v_prev, y_prev = vy[:, t], y[:, t]

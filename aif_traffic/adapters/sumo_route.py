@@ -396,9 +396,13 @@ def _signed_distance(lane, point: np.ndarray) -> float:
     return float(gaps[g] if side >= 0.0 else -gaps[g])
 
 
-def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
+def lane_curvature(net, lane_id: str, position: float, cache: dict, ahead: float = 0.0) -> float:
     """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
-    lane, or an unknown one); per-lane profiles are kept in ``cache``."""
+    lane, or an unknown one); per-lane profiles are kept in ``cache``.  With ``ahead`` [m] (the
+    distance the road user covers in the driver's horizon) the lane's mean turning rate over the
+    next ``ahead`` m instead: its heading change from ``position`` to there (held straight beyond
+    the lane's end) over ``ahead``, so that a prediction along an arc turns no more than the lane
+    does (a car on a junction's tight turn was predicted to drive a full circle into the ego)."""
     profile = cache.get(lane_id)
     if profile is None:
         try:
@@ -407,17 +411,22 @@ def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
             lane = None
         shape = None if lane is None else lane.getShape()
         if shape is None or len(shape) < 3:
-            profile = (None, None, 1.0)
+            profile = (None, None, 1.0, None)
         else:
             pts = densify(shape)
             seg = np.diff(pts, axis=0)
             s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
             heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
             heading = np.concatenate([[heading[0]], 0.5 * (heading[:-1] + heading[1:]), [heading[-1]]])
-            profile = (s, smoothed_curvature(s, heading), s[-1] / max(lane.getLength(), 1e-9))
+            profile = (s, smoothed_curvature(s, heading), s[-1] / max(lane.getLength(), 1e-9), heading)
         cache[lane_id] = profile
-    s, kappa, scale = profile
-    return 0.0 if s is None else float(np.interp(position * scale, s, kappa))
+    s, kappa, scale, heading = profile
+    if s is None:
+        return 0.0
+    here = position * scale
+    if ahead <= 2.0 * CURVATURE_WINDOW:
+        return float(np.interp(here, s, kappa))
+    return float((np.interp(min(here + ahead, s[-1]), s, heading) - np.interp(here, s, heading)) / ahead)
 
 
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",

@@ -148,6 +148,7 @@ class TrafficModel:
         self.frame = RouteFrame.straight()  # the ego's lane frame; replaced by the observed route
         self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
         self.lanes_end = float("nan")  # [m] s where the lanes seen end (the junction ahead; NaN: unknown)
+        self.stopping = False  # a red (or amber) stop line ahead stands in the way this step
         # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
@@ -298,6 +299,7 @@ class TrafficModel:
         at the ego (``self.lanes``) and a lane's width beyond the outer ones (at least a lane's width
         each side of the route), so that changing lanes does not lead past a red line or the route's
         end.  Written into a free slot, else the farthest road user's."""
+        self.stopping = False
         if obs.frame_pose is None or not obs.stop_lines.shape[0]:
             return
         f, brake = obs.frame_pose, -self.action_space.low[0]
@@ -313,6 +315,7 @@ class TrafficModel:
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
             s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0]
+            self.stopping = True
 
     def _place_phantoms(self, particles: np.ndarray, obs: Observation) -> None:
         """The hypothesis of a car hidden in each oncoming lane, held by the particles whose HIDDEN
@@ -553,7 +556,7 @@ class TrafficModel:
         centripetal = vss * vss * self.frame.curvature_at(ss)  # [m/s^2] felt in a curve (0 on a straight road)
         log_pref = (pref.speed.log_prob(speed) + pref.acceleration.log_prob(ass)
                     + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs, ss)
-                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, ass))
+                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, None if self.stopping else ass))
         if preds is not None:
             ux, uy, uvx, uvy, uh = preds
             ego = self.ego_in_road(ss, vss, rs, vrs)
@@ -774,7 +777,9 @@ class TrafficModel:
         and is through at the horizon -- out of every zone, or at ``ZONE_SPEED``).  So the cost gives
         no reason to put off entering: without that exemption an ego standing at a zone's edge (a
         red light's line) before a long zone with a tight turn would stand there for ever, as every
-        start crawls inside for a while; a path that creeps in and stops pays as before.
+        start crawls inside for a while; a path that creeps in and stops pays as before.  Not while a
+        red stop line stands in the way (``stopping``: the caller passes no accelerations then): its
+        standing body is met at a crawl, cheaply, and pulling away would run it.
         (...) -> (...), 0 where the route has none."""
         if not self.zones.shape[0]:
             return np.zeros_like(ss)

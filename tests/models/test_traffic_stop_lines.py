@@ -77,3 +77,12 @@ def test_a_red_line_spans_every_lane_of_the_ego_s_carriageway(agent):
     assert lo == pytest.approx(10.0 - 3.2) and hi == pytest.approx(10.0 + 6.4 + 3.2)
     (single,) = _bodies(agent, _observe(40.0, 10.0, [[80.0, 1.0]]))  # one lane: as before, a lane's width each side
     assert single[UY] == pytest.approx(10.0) and single[UWID] == pytest.approx(6.4)
+
+
+def test_a_red_line_in_the_way_stops_the_pull_away_exemption_of_the_conflict_zones(agent):
+    """With a red (or amber) line's body placed the zone cost is the plain per-step one, so the ego
+    standing at a zone's edge does not pull away into the line at a crawl."""
+    agent.model.condition(np.zeros((2, agent.model.state_dim)), _observe(40.0, 10.0, [[80.0, 1.0]]))
+    assert agent.model.stopping
+    agent.model.condition(np.zeros((2, agent.model.state_dim)), _observe(40.0, 10.0, [[80.0, 0.0]]))
+    assert not agent.model.stopping

@@ -32,7 +32,9 @@ class RoadUser:
     x, y: centre [m]; heading [rad]; vx, vy [m/s]; ax: acceleration along its heading [m/s^2];
     length, width: its body [m]; kind: car, truck, bus, bicycle or pedestrian; curvature: of the
     lane it drives, at its position [1/m] (+ left; 0 on a straight lane or off any lane) -- what the
-    driver sees of the road bending under it.
+    driver sees of the road bending under it; turn: how far [rad] that lane still turns ahead of it
+    (to the lane's end; inf: not known, the bend goes on), so that a prediction along the bend
+    turns no further than the lane does.
     """
 
     id: int
@@ -46,6 +48,7 @@ class RoadUser:
     length: float
     width: float
     curvature: float = 0.0
+    turn: float = float("inf")
 
 
 @dataclass(frozen=True)

@@ -396,18 +396,14 @@ def _signed_distance(lane, point: np.ndarray) -> float:
     return float(gaps[g] if side >= 0.0 else -gaps[g])
 
 
-def lane_curvature(net, lane_id: str, position: float, cache: dict, ahead: float = 0.0) -> float:
-    """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
-    lane, or an unknown one); per-lane profiles are kept in ``cache``.  With ``ahead`` [m] (the
-    distance the road user covers in the driver's horizon) the lane's mean turning rate over the
-    next ``ahead`` m instead: its heading change from ``position`` to there (held straight beyond
-    the lane's end) over ``ahead``, so that a prediction along an arc turns no more than the lane
-    does (a car on a junction's tight turn was predicted to drive a full circle into the ego)."""
+def _lane_profile(net, lane_id: str, cache: dict):
+    """(s, curvature, shape length / SUMO length, heading) of a lane's centre line, cached per
+    lane; (None, None, 1, None) for an unknown lane or one of fewer than 3 points (straight)."""
     profile = cache.get(lane_id)
     if profile is None:
         try:
             lane = net.getLane(lane_id)
-        except (KeyError, AttributeError):
+        except (KeyError, AttributeError, ValueError):
             lane = None
         shape = None if lane is None else lane.getShape()
         if shape is None or len(shape) < 3:
@@ -420,14 +416,29 @@ def lane_curvature(net, lane_id: str, position: float, cache: dict, ahead: float
             heading = np.concatenate([[heading[0]], 0.5 * (heading[:-1] + heading[1:]), [heading[-1]]])
             profile = (s, smoothed_curvature(s, heading), s[-1] / max(lane.getLength(), 1e-9), heading)
         cache[lane_id] = profile
-    s, kappa, scale, heading = profile
-    if s is None:
-        return 0.0
-    here = position * scale
-    if ahead <= 2.0 * CURVATURE_WINDOW:
-        return float(np.interp(here, s, kappa))
-    return float((np.interp(min(here + ahead, s[-1]), s, heading) - np.interp(here, s, heading)) / ahead)
+    return profile
+
+
+def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
+    """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
+    lane, or an unknown one); per-lane profiles are kept in ``cache``."""
+    s, kappa, scale, _ = _lane_profile(net, lane_id, cache)
+    return 0.0 if s is None else float(np.interp(position * scale, s, kappa))
+
+
+def lane_turn_left(net, lane_id: str, position: float, cache: dict) -> float:
+    """[rad] How far a SUMO lane still turns from lane position ``position`` [m] to its end (the
+    size of its heading change; 0 on a straight lane, inf on an unknown one): a road user on a
+    junction's turn is predicted along the bend only that far, then straight on (along the bend's
+    curvature for the whole horizon a car turning at a junction went round a full circle, into the
+    ego waiting there)."""
+    try:
+        net.getLane(lane_id)
+    except (KeyError, AttributeError, ValueError):
+        return float("inf")
+    s, _, scale, heading = _lane_profile(net, lane_id, cache)
+    return 0.0 if s is None else float(abs(heading[-1] - np.interp(position * scale, s, heading)))
 
 
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lane_ahead", "lane_on", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+           "lane_ahead", "lane_on", "lane_turn_left", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

@@ -19,8 +19,7 @@ included) and persons within ``SENSOR_RANGE`` of the ego's centre whose body has
 centre in line of sight from the ego's centre, every *other* body occluding
 (:func:`geometry.line_of_sight`) and every building polygon of the configuration's additional
 files too (:mod:`aif_traffic.adapters.sumo_buildings`), each with the curvature of the lane it
-drives: its mean turning rate over the next ``PREDICTION_TIME`` s at the user's speed (its
-local curvature standing).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
+drives at its lane position and how far that lane still turns (``RoadUser.turn``: to its end).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
 its state for the route's connection), and so is the route's end, a stop line that is always red:
 the ego stops at its destination rather than drive off the net.
 
@@ -45,7 +44,7 @@ from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
-from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lanes_beside, lanes_end, route_lane
+from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lane_turn_left, lanes_beside, lanes_end, route_lane
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_car_mass
 from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
@@ -56,7 +55,6 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vt
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
-PREDICTION_TIME = 4.0  # [s] a road user's curvature is its lane's mean turning rate over this far at its speed (the driver's horizon)
 LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
@@ -288,16 +286,16 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         return 0.0 if last is None or self.t == 0.0 else (u.speed - last) / DT
 
     def _curvature(self, u: SumoUser) -> float:
-        """The curvature the driver predicts a road user along: its lane's mean turning rate over
-        the distance it covers in ``PREDICTION_TIME`` at its speed (its local curvature standing)."""
-        ahead = u.speed * PREDICTION_TIME
-        return lane_curvature(self.net, u.lane, u.position, self._curvatures, ahead) if u.lane else 0.0
+        return lane_curvature(self.net, u.lane, u.position, self._curvatures) if u.lane else 0.0
+
+    def _turn_left(self, u: SumoUser) -> float:
+        return lane_turn_left(self.net, u.lane, u.position, self._curvatures) if u.lane else float("inf")
 
     def _road_user(self, u: SumoUser, ax: float) -> RoadUser:
         x, y, length, width, heading = (float(v) for v in u.box[0])
         vx, vy = u.velocity
         return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=ax, length=length,
-                        width=width, curvature=self._curvature(u))
+                        width=width, curvature=self._curvature(u), turn=self._turn_left(u))
 
     # -- the route ------------------------------------------------------------------------------
     def _lights(self, s: float) -> list[tuple[float, float]]:

@@ -97,8 +97,8 @@ from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
 EGO_COLUMNS = 6
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
-SLOT_COLUMNS = 11
-VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK = range(SLOT_COLUMNS)
+SLOT_COLUMNS = 12
+VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN = range(SLOT_COLUMNS)
 SLOTS = 16  # road users tracked at once (the nearest)
 HIDDEN = EGO_COLUMNS + SLOT_COLUMNS * SLOTS  # state column of the hidden-vehicle hypothesis
 MEMORY = 2.0  # [s] a user out of sight is still predicted this long
@@ -232,7 +232,8 @@ class TrafficModel:
         out[:, X], out[:, VX], out[:, AX], out[:, Y], out[:, VY], out[:, AY] = x, vx, ax, y, vy, ay
         s = self._slots(out)
         ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UAX],
-                                            s[..., UHD], s[..., UK], 1)
+                                            s[..., UHD], s[..., UK], 1, s[..., UTURN])
+        s[..., UTURN] = np.maximum(s[..., UTURN] - np.abs(uh[..., 0] - s[..., UHD]), 0.0)  # what is left of its bend
         s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UHD] = (ux[..., 0], uy[..., 0], uvx[..., 0],
                                                                          uvy[..., 0], uh[..., 0])
         s[..., VALID] = np.maximum(s[..., VALID] - self.dt, 0.0)
@@ -282,7 +283,7 @@ class TrafficModel:
             else:  # a free slot, else the stalest one not taken this step
                 free = np.flatnonzero(~live & ~taken)
                 k = free[0] if free.size else int(np.argmin(np.where(taken, np.inf, s[0, :, VALID])))
-            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature]
+            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn]
             taken[k] = True
             live[k] = True
         self._place_stop_lines(out, obs)
@@ -314,8 +315,9 @@ class TrafficModel:
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0]
-            self.stopping = True
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf]
+            ahead = self.zones[self.zones[:, 1] > f.s + EGO_LENGTH / 2.0] if self.zones.shape[0] else self.zones
+            self.stopping |= bool(ahead.shape[0] and line <= ahead[:, 1].min())  # in the way through the next zone
 
     def _place_phantoms(self, particles: np.ndarray, obs: Observation) -> None:
         """The hypothesis of a car hidden in each oncoming lane, held by the particles whose HIDDEN
@@ -342,7 +344,7 @@ class TrafficModel:
             if not slot.size:
                 continue
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
-                             EGO_WIDTH, np.pi, 0.0]
+                             EGO_WIDTH, np.pi, 0.0, np.inf]
         particles[held] = sub
 
     def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
@@ -373,7 +375,7 @@ class TrafficModel:
                 if not slot.size:
                     break
                 s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
-                                 h, kappa]
+                                 h, kappa, np.inf]
             particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
@@ -487,12 +489,13 @@ class TrafficModel:
         return Action(acceleration=float(action[0]), lateral_acceleration=float(action[1]))
 
     # -- predictions ----------------------------------------------------------------------------
-    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int):
+    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int, turn=None):
         """Road users ``steps`` steps ahead: arrays (...) -> (..., steps) of x, y, vx, vy, heading.
 
         Along an arc of the given curvature [1/m] (a straight line at 0) from the direction of the
         velocity (of ``heading`` when standing), the acceleration ``ax`` applied along the path until
-        the user stops."""
+        the user stops; with ``turn`` (...) [rad] (how far its lane still turns; inf: no end), the
+        arc ends once it has turned that far and the path goes on straight."""
         t = self.dt * np.arange(1, steps + 1)
         speed0 = np.hypot(vx, vy)
         moving = speed0 > 1e-6
@@ -507,6 +510,11 @@ class TrafficModel:
         if not np.any(k):  # straight lanes only: the line itself
             return (x[..., None] + cos * dist, y[..., None] + sin * dist, cos * v, sin * v,
                     np.broadcast_to(theta0, dist.shape).copy())
+        straight = 0.0
+        if turn is not None and np.any(np.isfinite(turn)):  # the bend ends: an arc, then a straight line
+            limit = np.asarray(turn, dtype=float)[..., None]
+            arc = np.where(np.abs(k) * dist > limit, limit / np.maximum(np.abs(k), 1e-12), dist)
+            straight, dist = dist - arc, arc
         turn = k * dist  # [rad] heading change along the arc
         theta = theta0 + turn
         small = np.abs(turn) < 1e-4  # a straight lane: the line itself (second order in the turn)
@@ -514,6 +522,7 @@ class TrafficModel:
         dx = np.where(small, cos * dist - 0.5 * turn * dist * sin, (np.sin(theta) - sin) / k_safe)
         dy = np.where(small, sin * dist + 0.5 * turn * dist * cos, (cos - np.cos(theta)) / k_safe)
         c, s = np.where(small, cos, np.cos(theta)), np.where(small, sin, np.sin(theta))
+        dx, dy = dx + straight * c, dy + straight * s
         return x[..., None] + dx, y[..., None] + dy, c * v, s * v, np.where(moving[..., None], theta, heading[..., None])
 
     # -- rollouts -------------------------------------------------------------------------------
@@ -539,7 +548,7 @@ class TrafficModel:
         if np.any(valid):
             braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
             preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
-                                 s[..., UHD], s[..., UK], h)  # (P, S, H) x, y, vx, vy, heading
+                                 s[..., UHD], s[..., UK], h, s[..., UTURN])  # (P, S, H) x, y, vx, vy, heading
             *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
             preds = tuple(paths)
         obs = groups = applied = None
@@ -778,8 +787,9 @@ class TrafficModel:
         no reason to put off entering: without that exemption an ego standing at a zone's edge (a
         red light's line) before a long zone with a tight turn would stand there for ever, as every
         start crawls inside for a while; a path that creeps in and stops pays as before.  Not while a
-        red stop line stands in the way (``stopping``: the caller passes no accelerations then): its
-        standing body is met at a crawl, cheaply, and pulling away would run it.
+        red stop line stands in the way through the next zone (``stopping``: the caller passes no
+        accelerations then): its standing body is met at a crawl, cheaply, and pulling away would
+        run it.
         (...) -> (...), 0 where the route has none."""
         if not self.zones.shape[0]:
             return np.zeros_like(ss)

@@ -59,24 +59,23 @@ def test_the_driver_is_told_the_lane_its_route_turns_from_and_how_the_lanes_cros
     assert np.isnan(lanes_end(route, 0.5 * (junction.s0 + junction.s1)))
 
 
-def test_a_road_user_on_a_junction_turn_is_predicted_to_turn_no_more_than_its_lane(two_lanes):
-    """On the internal lane of a left turn (its heading turns by about 90 degrees over a few
-    metres), the curvature the driver predicts a car along over 40 m is the lane's heading change
-    from there to its end over those 40 m: the arc turns as much as the lane, not 40 m worth of
-    its tightest bend (a full circle, into the standing ego, on a user's grid)."""
-    from aif_traffic.adapters.sumo_route import lane_curvature
+def test_a_road_user_on_a_junction_turn_is_told_how_far_its_lane_still_turns(two_lanes):
+    """On the internal lane of a left turn (about 90 degrees over a few metres) the remaining turn
+    is the lane's heading change from the user's position to the lane's end: all of it at the
+    start, none at the end, 0 on a straight edge, inf off the net's lanes."""
+    from aif_traffic.adapters.sumo_route import lane_turn_left
 
     net = read_net(two_lanes / "two.net.xml", internal=True)
     route = build_route(net, ["A0B0", "B0B1"])  # left at B0
+
     def turned(piece) -> float:  # [rad] the heading change along an internal lane's shape
         d = np.diff(np.asarray(net.getLane(piece.lane).getShape()), axis=0)
         return float(np.unwrap(np.arctan2(d[:, 1], d[:, 0]))[-1] - np.arctan2(d[0, 1], d[0, 0]))
 
     turn = max((p for p in route.pieces if p.internal), key=turned)  # (a left turn's lanes: a stretch, then the bend)
-    total = turned(turn)
+    total, cache = turned(turn), {}
     assert total > np.radians(60.0)
-    cache: dict = {}
-    local = lane_curvature(net, turn.lane, 0.5 * turn.length, cache)
-    mean = lane_curvature(net, turn.lane, 0.0, cache, ahead=40.0)
-    assert local > 0.05 and 0.0 < mean * 40.0 <= total + 0.05 and mean * 40.0 > 0.8 * total
-    assert local * 40.0 > 2.0 * total  # what the local curvature would have turned it by
+    assert lane_turn_left(net, turn.lane, 0.0, cache) == pytest.approx(total, abs=0.05)
+    assert 0.0 < lane_turn_left(net, turn.lane, 0.5 * turn.length, cache) < total
+    assert lane_turn_left(net, turn.lane, turn.length, cache) == pytest.approx(0.0, abs=1e-6)
+    assert lane_turn_left(net, "A0B0_0", 10.0, cache) == 0.0 and lane_turn_left(net, "nope", 0.0, cache) == np.inf

@@ -107,3 +107,16 @@ def test_the_ego_follows_a_lane_that_crosses_the_frame(agent):
     path = _drive(agent, EAST, (10.0, 12.0, 3.2, 0.0), 50, lanes_at)
     lane = np.array([offset(s) for s in path[:, 0]])
     assert path[-1, 0] > 100.0 and np.abs(path[:, 2] - lane).max() < 0.5
+
+
+def test_a_car_on_a_bend_is_predicted_along_it_only_as_far_as_the_bend_turns(agent):
+    """A car at 8 m/s on a bend of 6 m radius that turns 90 degrees more: over 4 s it goes round
+    the quarter circle, then straight on (heading +90 degrees); without the limit it would circle."""
+    one = lambda v: np.array([v])  # noqa: E731
+    x, y, vx, vy, h = agent.model.predict(one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0),
+                                          20, one(np.pi / 2))
+    assert h[0, -1] == pytest.approx(np.pi / 2) and vx[0, -1] == pytest.approx(0.0, abs=1e-9)
+    arc = 6.0 * np.pi / 2  # [m] of the quarter circle; then straight north from (6, 6)
+    assert x[0, -1] == pytest.approx(6.0) and y[0, -1] == pytest.approx(6.0 + 32.0 - arc)
+    _, _, _, _, free = agent.model.predict(one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0), 20)
+    assert free[0, -1] == pytest.approx(32.0 / 6.0)  # the full circle and more

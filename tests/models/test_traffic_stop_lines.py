@@ -80,9 +80,15 @@ def test_a_red_line_spans_every_lane_of_the_ego_s_carriageway(agent):
 
 
 def test_a_red_line_in_the_way_stops_the_pull_away_exemption_of_the_conflict_zones(agent):
-    """With a red (or amber) line's body placed the zone cost is the plain per-step one, so the ego
-    standing at a zone's edge does not pull away into the line at a crawl."""
-    agent.model.condition(np.zeros((2, agent.model.state_dim)), _observe(40.0, 10.0, [[80.0, 1.0]]))
+    """With a red (or amber) line's body placed in the way through the next conflict zone the zone
+    cost is the plain per-step one, so the ego standing at the zone's edge does not pull away into
+    the line at a crawl."""
+    zones = {"conflict_zones": np.array([[78.0, 95.0], [150.0, 160.0]])}
+    condition = lambda lines: agent.model.condition(  # noqa: E731
+        np.zeros((2, agent.model.state_dim)), Observation(**{**_observe(40.0, 10.0, lines).__dict__, **zones}))
+    condition([[80.0, 1.0]])
     assert agent.model.stopping
-    agent.model.condition(np.zeros((2, agent.model.state_dim)), _observe(40.0, 10.0, [[80.0, 0.0]]))
+    condition([[80.0, 0.0]])
+    assert not agent.model.stopping
+    condition([[80.0, 0.0], [152.0, 1.0]])  # red only at the zone after the next: no reason to hold back here
     assert not agent.model.stopping

@@ -91,6 +91,7 @@ class Observation:
     approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream (traffic worlds with a route)
     approach_visible: tuple[np.ndarray, ...] = ()  # per approach (n,) bool: its points in line of sight now
     lane_ahead: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (L, K+1) [m] each of lanes' rows' centre offset at s_k = s + k * LANE_AHEAD_STEP along the route ahead (SUMO: where the route's centre line moves across lanes along an edge; empty: the lanes run parallel to it)
+    road_end: float = float("nan")  # [m] s along the route where the road ends (SUMO: the route's end; beyond it is off the road; NaN: none)
     lanes_end: float = float("nan")  # [m] s along the route where lanes end (SUMO: the junction ahead; NaN: unknown)
     route_lane: float = float("nan")  # [m] centre offset (one of lanes' rows) of the lane the route leaves the ego's road by (SUMO, several lanes; NaN: any lane)
 

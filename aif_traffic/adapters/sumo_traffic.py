@@ -348,7 +348,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             lanes=lanes, lane_width=width, speed_limit=limit, lane_visibility=np.zeros(0), route=self.route.frame,
             frame_pose=self.frame_pose(), conflict_zones=self.route.conflict_zones, stop_lines=lines,
             lane_ahead=lane_ahead(self.net, self.route, float(self.state[0]), LANE_AHEAD_STEP, LANE_AHEAD_SAMPLES),
-            lanes_end=lanes_end(self.route, float(self.state[0])),
+            lanes_end=lanes_end(self.route, float(self.state[0])), road_end=float(self.route.end),
             route_lane=route_lane(self.net, self.route, float(self.state[0])))
 
     def lead(self) -> tuple[float, float]:

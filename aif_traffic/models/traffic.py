@@ -149,6 +149,7 @@ class TrafficModel:
         self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
         self.lanes_end = float("nan")  # [m] s where the lanes seen end (the junction ahead; NaN: unknown)
         self.stopping = False  # a red (or amber) stop line ahead stands in the way this step
+        self.road_end = float("nan")  # [m] s where the road ends (the route's end on SUMO; NaN: none)
         # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
@@ -257,7 +258,7 @@ class TrafficModel:
             out[:, :EGO_COLUMNS] = [obs.x, obs.vx, obs.ax, obs.y, obs.vy, obs.ay]
         if obs.lanes.shape[0]:
             self.lanes = np.asarray(obs.lanes, dtype=float)
-        self.route_lane, self.lanes_end = float(obs.route_lane), float(obs.lanes_end)
+        self.route_lane, self.lanes_end, self.road_end = float(obs.route_lane), float(obs.lanes_end), float(obs.road_end)
         ahead = np.asarray(obs.lane_ahead, dtype=float)
         self.lane_ahead = ahead if ahead.ndim == 2 and ahead.shape[0] == self.lanes.shape[0] and ahead.size else None
         self.lanes_at = float(out[0, X])  # [m] the s the lanes were seen at
@@ -819,7 +820,9 @@ class TrafficModel:
         centre moves along the path as the world says it does ahead.  Where the world also says where the road's lanes
         end (``Observation.lanes_end``: the s of the junction ahead), a step with the body's front
         beyond it has the route's lane alone, so the driver does not pull out into a lane that ends
-        at a junction (to go round a pedestrian on the crossing) nor enter the junction out of it."""
+        at a junction (to go round a pedestrian on the crossing) nor enter the junction out of it;
+        and past the road's end (``Observation.road_end``: the route's end on SUMO) it is off the
+        road (the ego had fled a car closing from behind past its route's end and off the net)."""
         centres = self.lanes[:, 0]
         if ss is not None and self.lane_ahead is not None:
             k = (ss - self.lanes_at) / LANE_AHEAD_STEP  # (..., H) in samples ahead
@@ -837,6 +840,8 @@ class TrafficModel:
             index = np.where(beyond, wanted, index)
         nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
         outside = np.where(beyond, np.abs(nearest) > half, (ys > centres.max() + half) | (ys < centres.min() - half))
+        if ss is not None and np.isfinite(self.road_end):  # past the road's end there is no road
+            outside = outside | (ss + EGO_LENGTH / 2.0 > self.road_end)
         tri = Triangular(-half, half, 0.0)
         keeps = index[..., :1] == index[..., -1:]  # (..., 1) no lane change in this path
         if wanted >= 0:  # a path that starts in the route's lane keeps it (it does not drift out of it at the horizon)

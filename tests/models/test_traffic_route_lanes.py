@@ -120,3 +120,17 @@ def test_a_car_on_a_bend_is_predicted_along_it_only_as_far_as_the_bend_turns(age
     assert x[0, -1] == pytest.approx(6.0) and y[0, -1] == pytest.approx(6.0 + 32.0 - arc)
     _, _, _, _, free = agent.model.predict(one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0), 20)
     assert free[0, -1] == pytest.approx(32.0 / 6.0)  # the full circle and more
+
+
+def test_past_the_road_s_end_is_off_the_road(agent):
+    """With road_end (SUMO: the route's end) a path whose front passes it is off the road at each
+    step beyond, as heavily as leaving the road sideways; without it nothing changes."""
+    model = agent.model
+    model.condition(np.zeros((2, model.state_dim)), _observe(EAST, (80.0, 5.0, 0.0, 0.0), [[0.0, 1.0]], road_end=100.0))
+    ss = np.array([[95.0, 97.0, 99.0, 101.0]])
+    lp = model.lane_log_prob(np.zeros_like(ss), ss)
+    exit_cost = float(model.preferences.road_exit.log_prob(np.array(True)))  # as for leaving the road sideways
+    assert exit_cost < -100.0
+    assert lp[0, 0] == lp[0, 1] and lp[0, 2] == pytest.approx(lp[0, 0] + exit_cost) == lp[0, 3]  # front past 100 m
+    model.condition(np.zeros((2, model.state_dim)), _observe(EAST, (80.0, 5.0, 0.0, 0.0), [[0.0, 1.0]]))
+    assert np.all(model.lane_log_prob(np.zeros_like(ss), ss) == lp[0, 0])

@@ -152,6 +152,7 @@ class TrafficModel:
         self.road_end = float("nan")  # [m] s where the road ends (the route's end on SUMO; NaN: none)
         # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
         self.crab: float | None = CRAB if w.backend == "sumo" else None
+        self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -566,7 +567,7 @@ class TrafficModel:
         centripetal = vss * vss * self.frame.curvature_at(ss)  # [m/s^2] felt in a curve (0 on a straight road)
         log_pref = (pref.speed.log_prob(speed) + pref.acceleration.log_prob(ass)
                     + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs, ss)
-                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, None if self.stopping else ass))
+                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, ass if self.pull_away and not self.stopping else None))
         if preds is not None:
             ux, uy, uvx, uvy, uh = preds
             ego = self.ego_in_road(ss, vss, rs, vrs)
@@ -790,7 +791,7 @@ class TrafficModel:
         start crawls inside for a while; a path that creeps in and stops pays as before.  Not while a
         red stop line stands in the way through the next zone (``stopping``: the caller passes no
         accelerations then): its standing body is met at a crawl, cheaply, and pulling away would
-        run it.
+        run it.  On SUMO only (``pull_away``): highway-env's junctions keep the plain cost.
         (...) -> (...), 0 where the route has none."""
         if not self.zones.shape[0]:
             return np.zeros_like(ss)

@@ -26,7 +26,9 @@ def _right_turn() -> RouteFrame:
 
 @pytest.fixture()
 def agent():
-    return make_agent(scenario_from_dict({"name": "lanes", "model": "traffic", "duration": 10.0}), 0)
+    """The traffic driver as on SUMO (its kinematics and zone cost are the SUMO world's)."""
+    return make_agent(scenario_from_dict({"name": "lanes", "model": "traffic", "duration": 10.0,
+                                          "world": {"backend": "sumo"}}), 0)
 
 
 def _observe(frame, state, lanes, **extra) -> Observation:

@@ -169,9 +169,14 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         return self._observe()
 
     def _add_ego(self) -> None:
-        """The ego on its route with its start speed, its front at the start (SUMO's departPos)."""
-        front = self.route.pieces[0].lane_position(self.setup.start_s + EGO_LENGTH / 2.0)
-        self._add_vehicle(EGO, "ego", departSpeed=str(self.setup.start_speed), departPos=f"{max(front, 0.0):.3f}")
+        """The ego on its route with its start speed, its front at the start (SUMO's departPos), in
+        the lane its route frame starts on (SUMO's departLane: SUMO checks that lane for room; by
+        default it inserted the ego on lane 0 beside a car in the frame's lane 2, which the ego
+        was then put into)."""
+        first = self.route.pieces[0]
+        front = first.lane_position(self.setup.start_s + EGO_LENGTH / 2.0)
+        self._add_vehicle(EGO, "ego", departSpeed=str(self.setup.start_speed), departPos=f"{max(front, 0.0):.3f}",
+                          departLane=first.lane.rsplit("_", 1)[1])
 
     def _insert_ego(self) -> None:
         """Let SUMO insert the ego as it inserts its own vehicles: at its start (front at the

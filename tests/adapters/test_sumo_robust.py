@@ -79,3 +79,25 @@ def test_a_road_user_on_a_junction_turn_is_told_how_far_its_lane_still_turns(two
     assert 0.0 < lane_turn_left(net, turn.lane, 0.5 * turn.length, cache) < total
     assert lane_turn_left(net, turn.lane, turn.length, cache) == pytest.approx(0.0, abs=1e-6)
     assert lane_turn_left(net, "A0B0_0", 10.0, cache) == 0.0 and lane_turn_left(net, "nope", 0.0, cache) == np.inf
+
+
+def test_sumo_inserts_the_ego_in_the_lane_its_route_frame_starts_on(two_lanes):
+    """A route turning left at the end of its first edge starts on lane 1: SUMO inserts the ego
+    there (departLane), so its check for room is made in the lane the ego then drives (it had
+    inserted it on lane 0, beside a car in lane 1, into which the ego was put: a collision at t = 0)."""
+    from aif_traffic.adapters import make_world
+    from aif_traffic.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    (two_lanes / "two.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input>'
+                                            "</configuration>")
+    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
+                             [f'world.sumo_config="{two_lanes / "two.sumocfg"}"', 'ego.route=""',
+                              'ego.edges=["A0B0", "B0B1"]', "world.sumo_warmup=0.0"])
+    world = make_world(scenario)
+    try:
+        world.reset(0)
+        assert world.route.pieces[0].lane == "A0B0_1"
+        assert world.traci.vehicle.getLaneID("ego") == "A0B0_1"
+    finally:
+        world.close()

@@ -32,7 +32,9 @@ class RoadUser:
     x, y: centre [m]; heading [rad]; vx, vy [m/s]; ax: acceleration along its heading [m/s^2];
     length, width: its body [m]; kind: car, truck, bus, bicycle or pedestrian; curvature: of the
     lane it drives, at its position [1/m] (+ left; 0 on a straight lane or off any lane) -- what the
-    driver sees of the road bending under it.
+    driver sees of the road bending under it; turn: how far [rad] that lane still turns ahead of it
+    (to the lane's end; inf: not known, the bend goes on), so that a prediction along the bend
+    turns no further than the lane does.
     """
 
     id: int
@@ -46,6 +48,7 @@ class RoadUser:
     length: float
     width: float
     curvature: float = 0.0
+    turn: float = float("inf")
 
 
 @dataclass(frozen=True)
@@ -87,9 +90,14 @@ class Observation:
     stop_lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (K, 2) [s [m] along the route, state: 1 red, 0.5 amber, 0 green] of the stop lines ahead (SUMO: traffic lights; the route's end, always 1)
     approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream (traffic worlds with a route)
     approach_visible: tuple[np.ndarray, ...] = ()  # per approach (n,) bool: its points in line of sight now
+    lane_ahead: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (L, K+1) [m] each of lanes' rows' centre offset at s_k = s + k * LANE_AHEAD_STEP along the route ahead (SUMO: where the route's centre line moves across lanes along an edge; empty: the lanes run parallel to it)
+    road_end: float = float("nan")  # [m] s along the route where the road ends (SUMO: the route's end; beyond it is off the road; NaN: none)
+    lanes_end: float = float("nan")  # [m] s along the route where lanes end (SUMO: the junction ahead; NaN: unknown)
+    route_lane: float = float("nan")  # [m] centre offset (one of lanes' rows) of the lane the route leaves the ego's road by (SUMO, several lanes; NaN: any lane)
 
 
 NAN = float("nan")
+LANE_AHEAD_STEP = 5.0  # [m] between the samples of Observation.lane_ahead
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,8 @@ Which lane of each edge: the connections are chosen so that the lane the route a
 lane the next connection leaves from wherever the net allows it (fewest lane changes along the
 route), ties going to the rightmost lane (SUMO's ``departLane="first"``).  Where the net needs a
 lane change (arriving on lane 0, turning left from lane 1) the centre line moves from one lane to
-the other over the middle half of that edge (a smoothstep blend of the two centre lines).
+the other between 10 and 90 % of that edge (a smoothstep blend of the two centre lines; the
+driver is told the lane it leaves by, ``route_lane``, and where the lanes cross the frame ahead, ``lane_ahead``).
 
 Frames: SUMO's x, y are the road frame's (x east, y north, SUMO's y is already to the left of
 +x), so the route frame's s runs along the route and r is to its left, as everywhere else.  Lane
@@ -41,6 +42,7 @@ CURVATURE_WINDOW = 2.5  # [m] each side: the curvature is the mean turning rate 
 CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge
 ZONE_PAD = 2.5  # [m] a conflict zone is padded by half a car at both ends
 ZONE_REACH = 20.0  # [m] of the route before and after a junction's internal lanes checked for conflicts
+BLEND_START = 0.1  # where the route changes lanes along an edge, its centre line moves over from this share of the edge to 1 - it
 VCLASS = "passenger"  # the ego's vehicle class: the lanes and connections it may use
 
 
@@ -160,13 +162,14 @@ def densify(shape, spacing: float = SAMPLE) -> np.ndarray:
 
 
 def _blend(start_shape, end_shape) -> np.ndarray:
-    """A centre line moving from one lane to a parallel one over the middle half of their length:
+    """A centre line moving from one lane to a parallel one between ``BLEND_START`` and 1 -
+    ``BLEND_START`` of their length (gently: the lanes cross the frame at a small slope there):
     both sampled at the same fractions of their length, weighted by a smoothstep."""
     a, b = densify(start_shape), densify(end_shape)
     n = max(a.shape[0], b.shape[0])
     u = np.linspace(0.0, 1.0, n)
     resample = lambda p: _along(p, u * _length(p))  # noqa: E731
-    w = np.clip((u - 0.25) / 0.5, 0.0, 1.0)
+    w = np.clip((u - BLEND_START) / (1.0 - 2.0 * BLEND_START), 0.0, 1.0)
     w = w * w * (3.0 - 2.0 * w)
     return (1.0 - w)[:, None] * resample(a) + w[:, None] * resample(b)
 
@@ -316,6 +319,53 @@ def lanes_beside(net, route: SumoRoute, s: float) -> tuple[np.ndarray, float, fl
     return np.array(rows), float(np.median(widths)), float(limit_lane.getSpeed())
 
 
+def lane_ahead(net, route: SumoRoute, s: float, step: float, samples: int) -> np.ndarray:
+    """(L, samples + 1) [m]: the offset r of each of :func:`lanes_beside`'s rows from the route's
+    centre line at s + k * step (k = 0 .. samples; held at the edge's end beyond it) where the
+    route's centre line moves from the lane it arrives on to the one it leaves by along the edge at
+    s (the lanes cross the frame there, and a driver keeping its lane follows them); (0, 0) where
+    they run parallel to it (every other edge, a junction, past the route's end)."""
+    piece = route.piece_at(s) if s <= route.end else None
+    if piece is None or piece.internal or not piece.to_lane:
+        return np.zeros((0, 0))
+    at = np.minimum(s + step * np.arange(samples + 1), piece.s1)
+    return np.stack([_lane_offsets(net, route, float(v), piece) for v in at], axis=1)
+
+
+def _lane_offsets(net, route: SumoRoute, s: float, piece: Piece) -> np.ndarray:
+    """Offsets r [m] of the ego-usable lanes of a piece's edge from the route's centre line at s."""
+    x, y, h = route.frame.to_world(s, 0.0)
+    point = np.array([float(x), float(y)])
+    return np.array([_offset(lane, point, float(h)) for lane in passenger_lanes(net.getLane(piece.lane).getEdge())])
+
+
+def route_lane(net, route: SumoRoute, s: float) -> float:
+    """[m] The offset r (+ left) from the route's centre line at frame position s of the centre of
+    the lane the route leaves its edge by (the lane of the connection it takes at the edge's end:
+    ``to_lane`` where the route changes lanes along the edge), as in :func:`lanes_beside`'s rows;
+    NaN where there is no choice: in a junction, past the route's end, on an edge with one lane
+    the ego may use."""
+    if s > route.end:
+        return float("nan")
+    piece = route.pieces[route.piece_index(s)]
+    lane = net.getLane(piece.lane)
+    if piece.internal or len(passenger_lanes(lane.getEdge())) < 2:
+        return float("nan")
+    if not piece.to_lane:
+        return 0.0
+    x, y, h = route.frame.to_world(s, 0.0)
+    return _offset(net.getLane(piece.to_lane), np.array([float(x), float(y)]), float(h))
+
+
+def lanes_end(route: SumoRoute, s: float) -> float:
+    """[m] The frame's s where the lanes of the edge at s end (the junction or the route's end
+    ahead); NaN in a junction or past the route's end."""
+    if s > route.end:
+        return float("nan")
+    piece = route.piece_at(s)
+    return float("nan") if piece.internal else float(piece.s1)
+
+
 def lane_on(net, route: SumoRoute, s: float, x: float, y: float) -> tuple[str, float]:
     """The lane a body centred at (x, y) [m] at frame position s is on, and its signed distance
     [m] (+ left of the lane's direction) from that lane's centre line (sumolib's shape, not the
@@ -346,29 +396,49 @@ def _signed_distance(lane, point: np.ndarray) -> float:
     return float(gaps[g] if side >= 0.0 else -gaps[g])
 
 
-def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
-    """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
-    lane, or an unknown one); per-lane profiles are kept in ``cache``."""
+def _lane_profile(net, lane_id: str, cache: dict):
+    """(s, curvature, shape length / SUMO length, heading) of a lane's centre line, cached per
+    lane; (None, None, 1, None) for an unknown lane or one of fewer than 3 points (straight)."""
     profile = cache.get(lane_id)
     if profile is None:
         try:
             lane = net.getLane(lane_id)
-        except (KeyError, AttributeError):
+        except (KeyError, AttributeError, ValueError):
             lane = None
         shape = None if lane is None else lane.getShape()
         if shape is None or len(shape) < 3:
-            profile = (None, None, 1.0)
+            profile = (None, None, 1.0, None)
         else:
             pts = densify(shape)
             seg = np.diff(pts, axis=0)
             s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
             heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
             heading = np.concatenate([[heading[0]], 0.5 * (heading[:-1] + heading[1:]), [heading[-1]]])
-            profile = (s, smoothed_curvature(s, heading), s[-1] / max(lane.getLength(), 1e-9))
+            profile = (s, smoothed_curvature(s, heading), s[-1] / max(lane.getLength(), 1e-9), heading)
         cache[lane_id] = profile
-    s, kappa, scale = profile
+    return profile
+
+
+def lane_curvature(net, lane_id: str, position: float, cache: dict) -> float:
+    """Curvature [1/m] (+ left) of a SUMO lane at lane position ``position`` [m] (0 on a straight
+    lane, or an unknown one); per-lane profiles are kept in ``cache``."""
+    s, kappa, scale, _ = _lane_profile(net, lane_id, cache)
     return 0.0 if s is None else float(np.interp(position * scale, s, kappa))
 
 
+def lane_turn_left(net, lane_id: str, position: float, cache: dict) -> float:
+    """[rad] How far a SUMO lane still turns from lane position ``position`` [m] to its end (the
+    size of its heading change; 0 on a straight lane, inf on an unknown one): a road user on a
+    junction's turn is predicted along the bend only that far, then straight on (along the bend's
+    curvature for the whole horizon a car turning at a junction went round a full circle, into the
+    ego waiting there)."""
+    try:
+        net.getLane(lane_id)
+    except (KeyError, AttributeError, ValueError):
+        return float("inf")
+    s, _, scale, heading = _lane_profile(net, lane_id, cache)
+    return 0.0 if s is None else float(abs(heading[-1] - np.interp(position * scale, s, heading)))
+
+
 __all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lane_on", "lanes_beside", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+           "lane_ahead", "lane_on", "lane_turn_left", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

@@ -19,7 +19,7 @@ included) and persons within ``SENSOR_RANGE`` of the ego's centre whose body has
 centre in line of sight from the ego's centre, every *other* body occluding
 (:func:`geometry.line_of_sight`) and every building polygon of the configuration's additional
 files too (:mod:`aif_traffic.adapters.sumo_buildings`), each with the curvature of the lane it
-drives at its lane position.  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
+drives at its lane position and how far that lane still turns (``RoadUser.turn``: to its end).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
 its state for the route's connection), and so is the route's end, a stop line that is always red:
 the ego stops at its destination rather than drive off the net.
 
@@ -44,10 +44,10 @@ from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
-from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_curvature, lanes_beside
+from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lane_turn_left, lanes_beside, lanes_end, route_lane
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
-from aif_traffic.kinematics import step_point_mass
-from aif_traffic.records import Action, GroundTruth, Observation, RoadUser
+from aif_traffic.kinematics import step_car_mass
+from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
 from aif_traffic.route import FramePose
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vtype_ids
@@ -55,6 +55,7 @@ from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vt
 KEEP_ROUTE = 3  # moveToXY: mapped onto the ego's own route (bit 0) at its exact position (bit 1)
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies' sides) leads it
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
+LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
@@ -168,9 +169,14 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         return self._observe()
 
     def _add_ego(self) -> None:
-        """The ego on its route with its start speed, its front at the start (SUMO's departPos)."""
-        front = self.route.pieces[0].lane_position(self.setup.start_s + EGO_LENGTH / 2.0)
-        self._add_vehicle(EGO, "ego", departSpeed=str(self.setup.start_speed), departPos=f"{max(front, 0.0):.3f}")
+        """The ego on its route with its start speed, its front at the start (SUMO's departPos), in
+        the lane its route frame starts on (SUMO's departLane: SUMO checks that lane for room; by
+        default it inserted the ego on lane 0 beside a car in the frame's lane 2, which the ego
+        was then put into)."""
+        first = self.route.pieces[0]
+        front = first.lane_position(self.setup.start_s + EGO_LENGTH / 2.0)
+        self._add_vehicle(EGO, "ego", departSpeed=str(self.setup.start_speed), departPos=f"{max(front, 0.0):.3f}",
+                          departLane=first.lane.rsplit("_", 1)[1])
 
     def _insert_ego(self) -> None:
         """Let SUMO insert the ego as it inserts its own vehicles: at its start (front at the
@@ -194,12 +200,13 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
 
     # -- the ego --------------------------------------------------------------------------------
     def _advance(self, action: Action) -> None:
-        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact),
-        and whether its front crossed a red stop line on the way."""
+        """One 0.2 s step of the point mass in (s, r) under [a_s, a_r] (stopping once in contact;
+        :func:`kinematics.step_car_mass`: it does not slide across its lane standing), and whether
+        its front crossed a red stop line on the way."""
         s, vs, r, vr = self.state
         a_s, a_r = (-vs / DT, -vr / DT) if self._collided else (action.acceleration, action.lateral_acceleration)
         red = [line for line, state in self._lights(s) if state >= 1.0]
-        s, vs, a_s, r, vr, a_r = step_point_mass(s, vs, r, vr, a_s, a_r, DT)
+        s, vs, a_s, r, vr, a_r = step_car_mass(s, vs, r, vr, a_s, a_r, DT)
         front0, front1 = self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0
         self._red_run = any(front0 <= line < front1 for line in red)
         self.red_light_runs += int(self._red_run)
@@ -286,11 +293,14 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     def _curvature(self, u: SumoUser) -> float:
         return lane_curvature(self.net, u.lane, u.position, self._curvatures) if u.lane else 0.0
 
+    def _turn_left(self, u: SumoUser) -> float:
+        return lane_turn_left(self.net, u.lane, u.position, self._curvatures) if u.lane else float("inf")
+
     def _road_user(self, u: SumoUser, ax: float) -> RoadUser:
         x, y, length, width, heading = (float(v) for v in u.box[0])
         vx, vy = u.velocity
         return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=ax, length=length,
-                        width=width, curvature=self._curvature(u))
+                        width=width, curvature=self._curvature(u), turn=self._turn_left(u))
 
     # -- the route ------------------------------------------------------------------------------
     def _lights(self, s: float) -> list[tuple[float, float]]:
@@ -341,7 +351,10 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             t=self.t, x=x, y=y, heading=heading, speed=speed, vx=vx, vy=vy, ax=ax, ay=ay,
             lane_exit=self._off_road(float(self.state[2]), lanes, self._half_width(width)), road_users=users,
             lanes=lanes, lane_width=width, speed_limit=limit, lane_visibility=np.zeros(0), route=self.route.frame,
-            frame_pose=self.frame_pose(), conflict_zones=self.route.conflict_zones, stop_lines=lines)
+            frame_pose=self.frame_pose(), conflict_zones=self.route.conflict_zones, stop_lines=lines,
+            lane_ahead=lane_ahead(self.net, self.route, float(self.state[0]), LANE_AHEAD_STEP, LANE_AHEAD_SAMPLES),
+            lanes_end=lanes_end(self.route, float(self.state[0])), road_end=float(self.route.end),
+            route_lane=route_lane(self.net, self.route, float(self.state[0])))
 
     def lead(self) -> tuple[float, float]:
         """Body gap [m] along the route and speed [m/s] of the nearest vehicle ahead whose body

@@ -86,19 +86,19 @@ from aif_traffic import geometry
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.agent.preferences import Absolute, Gaussian, GradedConflict, Triangular
 from aif_traffic.compiled import use_compiled
-from aif_traffic.kinematics import step_point_mass
+from aif_traffic.kinematics import CRAB, step_car_mass, step_point_mass
 from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
 from aif_traffic.models.traffic_kernel import site_paths
-from aif_traffic.records import Action, Observation, RoadUser
+from aif_traffic.records import LANE_AHEAD_STEP, Action, Observation, RoadUser
 from aif_traffic.route import RouteFrame
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
 EGO_COLUMNS = 6
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
-SLOT_COLUMNS = 11
-VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK = range(SLOT_COLUMNS)
+SLOT_COLUMNS = 12
+VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN = range(SLOT_COLUMNS)
 SLOTS = 16  # road users tracked at once (the nearest)
 HIDDEN = EGO_COLUMNS + SLOT_COLUMNS * SLOTS  # state column of the hidden-vehicle hypothesis
 MEMORY = 2.0  # [s] a user out of sight is still predicted this long
@@ -106,6 +106,7 @@ LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane (bodies' side
 CLEARANCE = (1.0, 0.4)  # [m] (along, across): the gap between bodies the driver keeps
 BRAKING_MARGIN = 1.5  # a road user seen braking is predicted to brake this much harder (it may be braking for what the ego cannot see)
 ZONE_SPEED = 5.0  # [m/s] below this, time in a conflict zone counts as waiting in it
+ZONE_EASE = 0.5  # [m/s^2] ... unless it is pulling away through it (slowing down no more than this)
 PASSING_TIME = 0.3  # [s] a crossing user's body is kept clear of this long before and after it passes
 INTRUSION = 200.0  # [nats per step] at zero gap inside the clearance (a quadratic in the intrusion depth)
 STOP_LINE_DEPTH = 1.0  # [m] along the route: the standing body a red stop line is to the driver
@@ -115,6 +116,7 @@ PRESENT, CROSSES, PX, PY, PVX, PVY = range(SITE_COLUMNS)
 WALKING = 0.2  # [m/s] a pedestrian faster than this is walking: its intent to cross is seen
 PEDESTRIAN_CONFLICT_SPEED = 10.0  # [m/s] a conflict or contact with a pedestrian at this speed costs the full penalty
 LANE_TOLERANCE = 0.3  # [m] from its lane's centre a driver keeping its lane stays within (the ego's lane-keeping check allows 0.5 m)
+ROUTE_LANE = 3.0  # [nats per step] in another lane than the one the route leaves the road by (SUMO: where it has several)
 SWERVE = 3.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lane (a quadratic in the excess)
 CENTRE_DEADBAND = 0.1  # [m], [m/s] closer to the lane centre and slower across it the ego is settled (no return planned)
 CENTRE_OMEGA = 1.5  # [rad/s] of the candidate plans' return to the lane centre (settled in about 3 s)
@@ -144,6 +146,15 @@ class TrafficModel:
         self.lane_width = w.lane_width
         self.lanes = np.array([[0.0, 1.0]])  # (L, 2) centre r, direction; replaced by the observed road
         self.frame = RouteFrame.straight()  # the ego's lane frame; replaced by the observed route
+        self.route_lane = float("nan")  # [m] centre r of the lane the route leaves the road by (NaN: any)
+        self.lanes_end = float("nan")  # [m] s where the lanes seen end (the junction ahead; NaN: unknown)
+        self.stopping = False  # a red (or amber) stop line ahead stands in the way this step
+        self.road_end = float("nan")  # [m] s where the road ends (the route's end on SUMO; NaN: none)
+        # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
+        self.crab: float | None = CRAB if w.backend == "sumo" else None
+        self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
+        self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
+        self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
         self.curve_std = pref.curve_acceleration_std
         self.junction_dwell = pref.junction_dwell
@@ -207,16 +218,24 @@ class TrafficModel:
         """(N, SLOTS, SLOT_COLUMNS) view of the road-user slots."""
         return particles[:, EGO_COLUMNS:HIDDEN].reshape(particles.shape[0], SLOTS, SLOT_COLUMNS)
 
+    def _step_ego(self, x, vx, y, vy, ax, ay):
+        """One step of the ego as the world moves it: :func:`kinematics.step_car_mass` on SUMO (the
+        SUMO traffic world's), :func:`kinematics.step_point_mass` on highway-env (TrafficEgo's)."""
+        if self.crab is None:
+            return step_point_mass(x, vx, y, vy, ax, ay, self.dt)
+        return step_car_mass(x, vx, y, vy, ax, ay, self.dt, self.crab)
+
     def propagate(self, particles: np.ndarray, action: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """The ego by its point mass, each road user one step along its prediction; a slot not
         refreshed by an observation ages (column VALID counts down from MEMORY in seconds)."""
         out = particles.copy()
-        x, vx, ax, y, vy, ay = step_point_mass(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
-                                               action[0], action[1], self.dt)
+        x, vx, ax, y, vy, ay = self._step_ego(particles[:, X], particles[:, VX], particles[:, Y], particles[:, VY],
+                                              action[0], action[1])
         out[:, X], out[:, VX], out[:, AX], out[:, Y], out[:, VY], out[:, AY] = x, vx, ax, y, vy, ay
         s = self._slots(out)
         ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UAX],
-                                            s[..., UHD], s[..., UK], 1)
+                                            s[..., UHD], s[..., UK], 1, s[..., UTURN])
+        s[..., UTURN] = np.maximum(s[..., UTURN] - np.abs(uh[..., 0] - s[..., UHD]), 0.0)  # what is left of its bend
         s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UHD] = (ux[..., 0], uy[..., 0], uvx[..., 0],
                                                                          uvy[..., 0], uh[..., 0])
         s[..., VALID] = np.maximum(s[..., VALID] - self.dt, 0.0)
@@ -240,6 +259,10 @@ class TrafficModel:
             out[:, :EGO_COLUMNS] = [obs.x, obs.vx, obs.ax, obs.y, obs.vy, obs.ay]
         if obs.lanes.shape[0]:
             self.lanes = np.asarray(obs.lanes, dtype=float)
+        self.route_lane, self.lanes_end, self.road_end = float(obs.route_lane), float(obs.lanes_end), float(obs.road_end)
+        ahead = np.asarray(obs.lane_ahead, dtype=float)
+        self.lane_ahead = ahead if ahead.ndim == 2 and ahead.shape[0] == self.lanes.shape[0] and ahead.size else None
+        self.lanes_at = float(out[0, X])  # [m] the s the lanes were seen at
         if np.isfinite(obs.lane_width):
             self.lane_width = float(obs.lane_width)
         if self.speed_from_road and np.isfinite(obs.speed_limit) and obs.speed_limit != self.preferences.speed.mean:
@@ -262,7 +285,7 @@ class TrafficModel:
             else:  # a free slot, else the stalest one not taken this step
                 free = np.flatnonzero(~live & ~taken)
                 k = free[0] if free.size else int(np.argmin(np.where(taken, np.inf, s[0, :, VALID])))
-            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature]
+            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn]
             taken[k] = True
             live[k] = True
         self._place_stop_lines(out, obs)
@@ -275,20 +298,28 @@ class TrafficModel:
         just beyond the line, across the lane, for this step (it ages out at the next, as the
         hidden-car hypothesis does); an amber one only while the ego can still stop before it at
         half the braking bound, and a red one the ego cannot stop before even at the bound is
-        passed (it is committed).  Written into a free slot, else the farthest road user's."""
+        passed (it is committed).  The body spans the ego's carriageway: every lane of its direction
+        at the ego (``self.lanes``) and a lane's width beyond the outer ones (at least a lane's width
+        each side of the route), so that changing lanes does not lead past a red line or the route's
+        end.  Written into a free slot, else the farthest road user's."""
+        self.stopping = False
         if obs.frame_pose is None or not obs.stop_lines.shape[0]:
             return
         f, brake = obs.frame_pose, -self.action_space.low[0]
+        own = np.concatenate([[0.0], self.lanes[self.lanes[:, 1] > 0, 0]])
+        lo, hi = float(own.min()) - self.lane_width, float(own.max()) + self.lane_width
         s = self._slots(particles)
         for k, (line, state) in enumerate(np.asarray(obs.stop_lines, dtype=float)):
             room = line - (f.s + EGO_LENGTH / 2.0)
             if state < 0.5 or room <= 0.0 or max(f.vs, 0.0) ** 2 / (brake if state >= 1.0 else 0.5 * brake) > 2.0 * room:
                 continue
-            x, y, h = self.frame.to_world(line + STOP_LINE_DEPTH / 2.0, 0.0)
+            x, y, h = self.frame.to_world(line + STOP_LINE_DEPTH / 2.0, 0.5 * (lo + hi))
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, 2.0 * self.lane_width, h, 0.0]
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf]
+            ahead = self.zones[self.zones[:, 1] > f.s + EGO_LENGTH / 2.0] if self.zones.shape[0] else self.zones
+            self.stopping |= bool(ahead.shape[0] and line <= ahead[:, 1].min())  # in the way through the next zone
 
     def _place_phantoms(self, particles: np.ndarray, obs: Observation) -> None:
         """The hypothesis of a car hidden in each oncoming lane, held by the particles whose HIDDEN
@@ -315,7 +346,7 @@ class TrafficModel:
             if not slot.size:
                 continue
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
-                             EGO_WIDTH, np.pi, 0.0]
+                             EGO_WIDTH, np.pi, 0.0, np.inf]
         particles[held] = sub
 
     def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
@@ -346,7 +377,7 @@ class TrafficModel:
                 if not slot.size:
                     break
                 s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
-                                 h, kappa]
+                                 h, kappa, np.inf]
             particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
@@ -460,12 +491,13 @@ class TrafficModel:
         return Action(acceleration=float(action[0]), lateral_acceleration=float(action[1]))
 
     # -- predictions ----------------------------------------------------------------------------
-    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int):
+    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int, turn=None):
         """Road users ``steps`` steps ahead: arrays (...) -> (..., steps) of x, y, vx, vy, heading.
 
         Along an arc of the given curvature [1/m] (a straight line at 0) from the direction of the
         velocity (of ``heading`` when standing), the acceleration ``ax`` applied along the path until
-        the user stops."""
+        the user stops; with ``turn`` (...) [rad] (how far its lane still turns; inf: no end), the
+        arc ends once it has turned that far and the path goes on straight."""
         t = self.dt * np.arange(1, steps + 1)
         speed0 = np.hypot(vx, vy)
         moving = speed0 > 1e-6
@@ -480,6 +512,11 @@ class TrafficModel:
         if not np.any(k):  # straight lanes only: the line itself
             return (x[..., None] + cos * dist, y[..., None] + sin * dist, cos * v, sin * v,
                     np.broadcast_to(theta0, dist.shape).copy())
+        straight = 0.0
+        if turn is not None and np.any(np.isfinite(turn)):  # the bend ends: an arc, then a straight line
+            limit = np.asarray(turn, dtype=float)[..., None]
+            arc = np.where(np.abs(k) * dist > limit, limit / np.maximum(np.abs(k), 1e-12), dist)
+            straight, dist = dist - arc, arc
         turn = k * dist  # [rad] heading change along the arc
         theta = theta0 + turn
         small = np.abs(turn) < 1e-4  # a straight lane: the line itself (second order in the turn)
@@ -487,6 +524,7 @@ class TrafficModel:
         dx = np.where(small, cos * dist - 0.5 * turn * dist * sin, (np.sin(theta) - sin) / k_safe)
         dy = np.where(small, sin * dist + 0.5 * turn * dist * cos, (cos - np.cos(theta)) / k_safe)
         c, s = np.where(small, cos, np.cos(theta)), np.where(small, sin, np.sin(theta))
+        dx, dy = dx + straight * c, dy + straight * s
         return x[..., None] + dx, y[..., None] + dy, c * v, s * v, np.where(moving[..., None], theta, heading[..., None])
 
     # -- rollouts -------------------------------------------------------------------------------
@@ -512,7 +550,7 @@ class TrafficModel:
         if np.any(valid):
             braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
             preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
-                                 s[..., UHD], s[..., UK], h)  # (P, S, H) x, y, vx, vy, heading
+                                 s[..., UHD], s[..., UK], h, s[..., UTURN])  # (P, S, H) x, y, vx, vy, heading
             *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
             preds = tuple(paths)
         obs = groups = applied = None
@@ -528,8 +566,8 @@ class TrafficModel:
         speed = vss  # progress along the route (a sideways drift while standing is no speed gained)
         centripetal = vss * vss * self.frame.curvature_at(ss)  # [m/s^2] felt in a curve (0 on a straight road)
         log_pref = (pref.speed.log_prob(speed) + pref.acceleration.log_prob(ass)
-                    + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs)
-                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss))
+                    + pref.acceleration.log_prob(lateral) + self.lane_log_prob(rs, ss)
+                    - 0.5 * (centripetal / self.curve_std) ** 2 + self.zone_log_prob(ss, vss, ass if self.pull_away and not self.stopping else None))
         if preds is not None:
             ux, uy, uvx, uvy, uh = preds
             ego = self.ego_in_road(ss, vss, rs, vrs)
@@ -604,7 +642,7 @@ class TrafficModel:
             groups[:, :, t] = rep
             action = tree[rows, branch_of[rep], t]  # (M, P, 2)
             applied[:, :, t] = action
-            s, vs, a_s, r, vr, _ = step_point_mass(s, vs, r, vr, action[..., 0], action[..., 1], self.dt)
+            s, vs, a_s, r, vr, _ = self._step_ego(s, vs, r, vr, action[..., 0], action[..., 1])
             ss[:, :, t], vss[:, :, t], ass[:, :, t], rs[:, :, t], vrs[:, :, t] = s, vs, a_s, r, vr
             if n_obs:
                 x, y, _ = self.frame.to_world(s, r)
@@ -691,19 +729,30 @@ class TrafficModel:
                 + pref.pedestrian_contact.log_prob(_first(touch), speed, lateness))
 
     def ego_paths(self, ego: np.ndarray, plans: np.ndarray):
-        """The point mass of :func:`kinematics.step_point_mass` under (M, H, 2) plans, in closed form:
-        the forward speed is the running sum of the commands floored at 0 (the Lindley recursion
-        v_t = max(v_(t-1) + a_t dt, 0) is S_t - min(0, min_(s<=t) S_s)), positions the trapezoidal
-        sums.  Returns x, vx, ax (realised), y, vy, each (M, 1, H)."""
+        """The ego of :meth:`_step_ego` under (M, H, 2) plans: the forward speed in closed form, the
+        running sum of the commands floored at 0 (the Lindley recursion v_t = max(v_(t-1) + a_t dt,
+        0) is S_t - min(0, min_(s<=t) S_s)), positions the trapezoidal sums; the sideways speed in
+        closed form too (highway-env's point mass), or on SUMO step by step, held within ``crab``
+        times the forward speed.
+        Returns x, vx, ax (realised), y, vy, each (M, 1, H)."""
         dt = self.dt
         walk = ego[VX] + dt * np.cumsum(plans[..., 0], axis=1)  # (M, H)
         vx = walk - np.minimum(np.minimum.accumulate(walk, axis=1), 0.0)
         vx_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VX]), vx[:, :-1]], axis=1)
         ax = (vx - vx_prev) / dt
         x = ego[X] + np.cumsum(0.5 * (vx_prev + vx) * dt, axis=1)
-        vy = ego[VY] + dt * np.cumsum(plans[..., 1], axis=1)
-        vy_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VY]), vy[:, :-1]], axis=1)
-        y = ego[Y] + np.cumsum(0.5 * (vy_prev + vy) * dt, axis=1)
+        if self.crab is None:  # highway-env: the point mass, in closed form
+            vy = ego[VY] + dt * np.cumsum(plans[..., 1], axis=1)
+            vy_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VY]), vy[:, :-1]], axis=1)
+            y = ego[Y] + np.cumsum(0.5 * (vy_prev + vy) * dt, axis=1)
+            return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
+        vy, y = np.empty_like(vx), np.empty_like(vx)
+        v_prev, y_prev = np.full(plans.shape[0], float(ego[VY])), np.full(plans.shape[0], float(ego[Y]))
+        for t in range(plans.shape[1]):
+            limit = self.crab * vx[:, t]
+            vy[:, t] = np.clip(v_prev + dt * plans[:, t, 1], -limit, limit)
+            y[:, t] = y_prev + 0.5 * (v_prev + vy[:, t]) * dt
+            v_prev, y_prev = vy[:, t], y[:, t]
         return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
 
     def ego_in_road(self, ss, vss, rs, vrs) -> tuple[np.ndarray, ...]:
@@ -731,35 +780,78 @@ class TrafficModel:
         close = (lower - extent <= self.time_headway * fastest) & valid[..., None]
         return close.any(axis=(0, 2))
 
-    def zone_log_prob(self, ss: np.ndarray, vss: np.ndarray) -> np.ndarray:
+    def zone_log_prob(self, ss: np.ndarray, vss: np.ndarray, ass: np.ndarray | None = None) -> np.ndarray:
         """``junction_dwell`` · max(0, 1 - v / ``ZONE_SPEED``) at every step the ego's body (its
         length about s) overlaps a conflict zone of the route: waiting or crawling inside one costs,
-        driving through does not (so the cost gives no reason to put off entering); (...) -> (...),
-        0 where the route has none."""
+        driving through does not, and neither does pulling away through it (with the accelerations
+        ``ass``: the steps from which the path slows down no more than ``ZONE_EASE`` while in a zone
+        and is through at the horizon -- out of every zone, or at ``ZONE_SPEED``).  So the cost gives
+        no reason to put off entering: without that exemption an ego standing at a zone's edge (a
+        red light's line) before a long zone with a tight turn would stand there for ever, as every
+        start crawls inside for a while; a path that creeps in and stops pays as before.  Not while a
+        red stop line stands in the way through the next zone (``stopping``: the caller passes no
+        accelerations then): its standing body is met at a crawl, cheaply, and pulling away would
+        run it.  On SUMO only (``pull_away``): highway-env's junctions keep the plain cost.
+        (...) -> (...), 0 where the route has none."""
         if not self.zones.shape[0]:
             return np.zeros_like(ss)
         half = EGO_LENGTH / 2.0
         inside = np.any((ss[..., None] + half > self.zones[:, 0]) & (ss[..., None] - half < self.zones[:, 1]), axis=-1)
-        return np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
+        cost = np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
+        if ass is None:
+            return cost
+        slows = inside & (ass < -ZONE_EASE)
+        slows_later = np.flip(np.logical_or.accumulate(np.flip(slows, axis=-1), axis=-1), axis=-1)
+        through = (vss[..., -1:] >= ZONE_SPEED) | ~inside[..., -1:]
+        return np.where(through & ~slows_later, 0.0, cost)
 
-    def lane_log_prob(self, ys: np.ndarray) -> np.ndarray:
+    def lane_log_prob(self, ys: np.ndarray, ss: np.ndarray | None = None) -> np.ndarray:
         """Lane keeping around the nearest lane centre, a swerve within the lane, and the road's
         edges: ys (..., H) [m] -> (..., H).
 
         A path that ends (its last step) in the lane it starts in (its first step) keeps lane:
         each of its steps farther than ``LANE_TOLERANCE`` from the centre costs ``SWERVE`` ·
         (excess / 0.1 m)² -- a driver keeping its lane does not edge around what is in it, it
-        brakes; a path that ends in another lane is changing lanes and pays the triangle only."""
+        brakes; a path that ends in another lane is changing lanes and pays the triangle only.
+        Where the world names the lane the route leaves the road by (``Observation.route_lane``:
+        SUMO, on an edge of several lanes), each step in another lane costs ``ROUTE_LANE``: the
+        driver keeps to, or changes into, the lane its turn is made from; and a path that starts in
+        that lane keeps lane (a path drifting out of it at the horizon's end is no lane change).  Where the lanes cross
+        the frame (``Observation.lane_ahead``, with the path's s ``ss`` (..., H) [m]), each lane's
+        centre moves along the path as the world says it does ahead.  Where the world also says where the road's lanes
+        end (``Observation.lanes_end``: the s of the junction ahead), a step with the body's front
+        beyond it has the route's lane alone, so the driver does not pull out into a lane that ends
+        at a junction (to go round a pedestrian on the crossing) nor enter the junction out of it;
+        and past the road's end (``Observation.road_end``: the route's end on SUMO) it is off the
+        road (the ego had fled a car closing from behind past its route's end and off the net)."""
         centres = self.lanes[:, 0]
-        offset = ys[..., None] - centres  # (..., H, L)
+        if ss is not None and self.lane_ahead is not None:
+            k = (ss - self.lanes_at) / LANE_AHEAD_STEP  # (..., H) in samples ahead
+            grid = np.arange(self.lane_ahead.shape[1])
+            moving = np.stack([np.interp(k, grid, row) for row in self.lane_ahead], axis=-1)  # (..., H, L)
+            offset = ys[..., None] - moving
+        else:
+            offset = ys[..., None] - centres  # (..., H, L)
         index = np.abs(offset).argmin(axis=-1)  # (..., H) the nearest lane at each step
-        nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
         half = self.lane_width / 2.0
-        outside = (ys > centres.max() + half) | (ys < centres.min() - half)
+        wanted = int(np.abs(centres - self.route_lane).argmin()) if np.isfinite(self.route_lane) else -1
+        beyond = np.zeros(index.shape, dtype=bool)
+        if wanted >= 0 and ss is not None and np.isfinite(self.lanes_end):
+            beyond = np.broadcast_to(ss + EGO_LENGTH / 2.0 > self.lanes_end, index.shape)
+            index = np.where(beyond, wanted, index)
+        nearest = np.take_along_axis(offset, index[..., None], axis=-1)[..., 0]
+        outside = np.where(beyond, np.abs(nearest) > half, (ys > centres.max() + half) | (ys < centres.min() - half))
+        if ss is not None and np.isfinite(self.road_end):  # past the road's end there is no road
+            outside = outside | (ss + EGO_LENGTH / 2.0 > self.road_end)
         tri = Triangular(-half, half, 0.0)
         keeps = index[..., :1] == index[..., -1:]  # (..., 1) no lane change in this path
+        if wanted >= 0:  # a path that starts in the route's lane keeps it (it does not drift out of it at the horizon)
+            keeps = keeps | (index[..., :1] == wanted)
         excess = np.where(keeps, np.maximum(np.abs(nearest) - LANE_TOLERANCE, 0.0), 0.0)
-        return tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
+        out = tri.log_prob(nearest) + self.preferences.road_exit.log_prob(outside) - SWERVE * (excess / 0.1) ** 2
+        if wanted >= 0:  # SUMO: the route goes on from one lane of several
+            out = out - ROUTE_LANE * (index != wanted)
+        return out
 
     def traffic_log_prob(self, ego, ux, uy, uvx, uvy, uh, slots, valid) -> np.ndarray:
         """Collision (graded, once per rollout), clearance and time headway: the ego's road-frame

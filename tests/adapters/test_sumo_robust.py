@@ -1,0 +1,103 @@
+"""Users' networks on the traffic model's SUMO world (issue 14): what broke on netgenerate nets
+not written here -- the lanes the route must change between -- on a small net made at test time
+(the driver's side: tests/models/test_traffic_route_lanes.py)."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from aif_traffic.adapters.sumo_net import read_net
+from aif_traffic.adapters.sumo_route import build_route, lane_ahead, lanes_beside, lanes_end, route_lane
+
+pytest.importorskip("libsumo")
+sumo = pytest.importorskip("sumo")
+BIN = Path(sumo.SUMO_HOME) / "bin"
+
+
+@pytest.fixture(scope="module")
+def two_lanes(tmp_path_factory) -> Path:
+    """A 3 x 3 netgenerate grid, two 3.2 m lanes a direction."""
+    folder = tmp_path_factory.mktemp("two_lanes")
+    subprocess.run([str(BIN / "netgenerate"), "--grid", "--grid.number", "3", "--grid.length", "100", "-L", "2",
+                    "--default.lanewidth", "3.2", "--no-turnarounds", "true", "-o", "two.net.xml"],
+                   cwd=folder, check=True, capture_output=True)
+    return folder
+
+
+def test_the_driver_is_told_the_lane_its_route_turns_from_and_how_the_lanes_cross_the_frame(two_lanes):
+    """East, right at B1 onto lane 0 of B1B0, left at B0 from its lane 1: along B1B0 the frame moves
+    over (10 to 90 % of the edge); route_lane is lane 1's offset there, lane_ahead the lanes' offsets
+    farther on (none where the lanes run parallel to the frame), lanes_end the edge's end (NaN in
+    a junction)."""
+    net = read_net(two_lanes / "two.net.xml", internal=True)
+    route = build_route(net, ["A1B1", "B1B0", "B0C0"])
+    first, middle = [p for p in route.pieces if not p.internal][:2]
+    assert route_lane(net, route, 0.5 * (first.s0 + first.s1)) == 0.0  # no change needed: its own lane
+    assert lane_ahead(net, route, 0.5 * (first.s0 + first.s1), 5.0, 16).shape == (0, 0)  # parallel lanes
+    assert lanes_end(route, 0.5 * (first.s0 + first.s1)) == first.s1  # its lanes end at B1
+    junction = next(p for p in route.pieces if p.internal)
+    assert np.isnan(route_lane(net, route, 0.5 * (junction.s0 + junction.s1)))
+    length = middle.s1 - middle.s0
+    for u in (0.05, 0.3, 0.5, 0.7, 0.95):
+        s = middle.s0 + u * length
+        rows, _, _ = lanes_beside(net, route, s)
+        lane1 = rows[1, 0]  # lanes right to left: lane 1 is the one B0's left turn leaves from
+        assert route_lane(net, route, s) == pytest.approx(lane1, abs=1e-6)
+        ahead = lane_ahead(net, route, s, 5.0, 16)
+        assert ahead.shape == (2, 17) and ahead[:, 0] == pytest.approx(rows[:, 0], abs=1e-6)
+        for k in (3, 8):  # 15 and 40 m on: where those lanes are then
+            if s + 5.0 * k < middle.s1:
+                later, _, _ = lanes_beside(net, route, s + 5.0 * k)
+                assert ahead[:, k] == pytest.approx(later[:, 0], abs=1e-6)
+        assert ahead[:, -1] == pytest.approx(lane_ahead(net, route, middle.s1 - 1e-3, 5.0, 0)[:, 0], abs=1e-2)  # held at the end
+    assert route_lane(net, route, middle.s0 + 0.05 * length) == pytest.approx(3.2, abs=0.05)  # still to the left
+    assert route_lane(net, route, middle.s1 - 0.05 * length) == pytest.approx(0.0, abs=0.05)  # the frame is in it
+    assert np.isnan(lanes_end(route, 0.5 * (junction.s0 + junction.s1)))
+
+
+def test_a_road_user_on_a_junction_turn_is_told_how_far_its_lane_still_turns(two_lanes):
+    """On the internal lane of a left turn (about 90 degrees over a few metres) the remaining turn
+    is the lane's heading change from the user's position to the lane's end: all of it at the
+    start, none at the end, 0 on a straight edge, inf off the net's lanes."""
+    from aif_traffic.adapters.sumo_route import lane_turn_left
+
+    net = read_net(two_lanes / "two.net.xml", internal=True)
+    route = build_route(net, ["A0B0", "B0B1"])  # left at B0
+
+    def turned(piece) -> float:  # [rad] the heading change along an internal lane's shape
+        d = np.diff(np.asarray(net.getLane(piece.lane).getShape()), axis=0)
+        return float(np.unwrap(np.arctan2(d[:, 1], d[:, 0]))[-1] - np.arctan2(d[0, 1], d[0, 0]))
+
+    turn = max((p for p in route.pieces if p.internal), key=turned)  # (a left turn's lanes: a stretch, then the bend)
+    total, cache = turned(turn), {}
+    assert total > np.radians(60.0)
+    assert lane_turn_left(net, turn.lane, 0.0, cache) == pytest.approx(total, abs=0.05)
+    assert 0.0 < lane_turn_left(net, turn.lane, 0.5 * turn.length, cache) < total
+    assert lane_turn_left(net, turn.lane, turn.length, cache) == pytest.approx(0.0, abs=1e-6)
+    assert lane_turn_left(net, "A0B0_0", 10.0, cache) == 0.0 and lane_turn_left(net, "nope", 0.0, cache) == np.inf
+
+
+def test_sumo_inserts_the_ego_in_the_lane_its_route_frame_starts_on(two_lanes):
+    """A route turning left at the end of its first edge starts on lane 1: SUMO inserts the ego
+    there (departLane), so its check for room is made in the lane the ego then drives (it had
+    inserted it on lane 0, beside a car in lane 1, into which the ego was put: a collision at t = 0)."""
+    from aif_traffic.adapters import make_world
+    from aif_traffic.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    (two_lanes / "two.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input>'
+                                            "</configuration>")
+    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
+                             [f'world.sumo_config="{two_lanes / "two.sumocfg"}"', 'ego.route=""',
+                              'ego.edges=["A0B0", "B0B1"]', "world.sumo_warmup=0.0"])
+    world = make_world(scenario)
+    try:
+        world.reset(0)
+        assert world.route.pieces[0].lane == "A0B0_1"
+        assert world.traci.vehicle.getLaneID("ego") == "A0B0_1"
+    finally:
+        world.close()

@@ -1,0 +1,138 @@
+"""The traffic model on users' SUMO networks (issue 14): it pulls away through a junction from a
+stop at its edge, keeps to the lane its route turns from and follows lanes that cross its route's
+frame (no simulator needed: the ego's point mass is integrated by hand in the frame)."""
+
+import numpy as np
+import pytest
+
+from aif_traffic.kinematics import step_point_mass
+from aif_traffic.models import make_agent
+from aif_traffic.records import LANE_AHEAD_STEP, Observation
+from aif_traffic.route import FramePose, RouteFrame
+from aif_traffic.scenario import DT, EGO_LENGTH, scenario_from_dict
+
+EAST = RouteFrame.from_points(np.stack([np.linspace(0.0, 300.0, 301), np.zeros(301)], axis=1))
+
+
+def _right_turn() -> RouteFrame:
+    """60 m east, a right turn of radius 6 m, then 60 m south (points every 0.5 m)."""
+    arc = np.linspace(0.0, np.pi / 2, 20)
+    pts = np.concatenate([np.stack([np.arange(0.0, 60.0, 0.5), np.zeros(120)], axis=1),
+                          np.stack([60.0 + 6.0 * np.sin(arc), -6.0 + 6.0 * np.cos(arc)], axis=1),
+                          np.stack([np.full(120, 66.0), -6.5 - np.arange(0.0, 60.0, 0.5)], axis=1)])
+    frame = RouteFrame.from_points(pts)
+    return frame
+
+
+@pytest.fixture()
+def agent():
+    """The traffic driver as on SUMO (its kinematics and zone cost are the SUMO world's)."""
+    return make_agent(scenario_from_dict({"name": "lanes", "model": "traffic", "duration": 10.0,
+                                          "world": {"backend": "sumo"}}), 0)
+
+
+def _observe(frame, state, lanes, **extra) -> Observation:
+    s, vs, r, vr = state
+    x, y, _ = frame.to_world(s, r)
+    return Observation(t=0.0, x=float(x), y=float(y), heading=0.0, speed=vs, vx=vs, vy=vr, ax=0.0, ay=0.0,
+                       lanes=np.asarray(lanes, dtype=float), lane_width=3.2, speed_limit=13.9, route=frame,
+                       frame_pose=FramePose(s=s, vs=vs, as_=0.0, r=r, vr=vr, ar=0.0), **extra)
+
+
+def _drive(agent, frame, state, steps, lanes_at, **extra):
+    """Integrate the ego's point mass in the frame for ``steps`` steps; lanes_at(s) -> (lanes, extra)."""
+    path = []
+    for k in range(steps):
+        lanes, more = lanes_at(state[0])
+        obs = _observe(frame, state, lanes, **extra, **more)
+        if k == 0:
+            agent.reset(obs)
+        action, _ = agent.act(obs)
+        s, vs, _, r, vr, _ = step_point_mass(state[0], state[1], state[2], state[3], action.acceleration,
+                                             action.lateral_acceleration, DT)
+        state = (float(s), float(vs), float(r), float(vr))
+        path.append(state)
+    return np.array(path)
+
+
+def test_the_zone_cost_spares_a_start_through_the_zone_and_not_a_creep_into_it(agent):
+    model = agent.model
+    model.zones = np.array([[60.0, 80.0]])
+    h = 20
+    t = DT * np.arange(1, h + 1)
+    front = 60.0 - EGO_LENGTH / 2.0 - 0.1  # standing with its front at the zone's edge
+    go_a = np.full(h, 1.5)
+    go_v, go_s = 1.5 * t, front + 0.75 * t * t
+    creep_a = np.where(t <= 1.0, 1.0, np.where(t <= 2.0, -1.0, 0.0))
+    creep_v = np.maximum(np.cumsum(creep_a) * DT, 0.0)
+    creep_s = front + np.cumsum(creep_v) * DT
+    assert model.zone_log_prob(go_s, go_v, go_a).sum() == 0.0  # pulling away: it is through at the horizon
+    assert model.zone_log_prob(creep_s, creep_v, creep_a).sum() < -20.0  # creeping in and stopping: it waits there
+    assert model.zone_log_prob(go_s, go_v).sum() < -20.0  # without accelerations: the old per-step cost
+
+
+def test_a_standing_ego_pulls_away_into_a_long_zone_with_a_tight_turn(agent):
+    """Stopped at the edge of a 17 m conflict zone around a right turn of 6 m radius (a user's
+    netgenerate junction with a crossing before it): before, every start cost more in the zone and
+    the curve over the horizon than standing did, and the ego stood there for ever."""
+    frame = _right_turn()
+    zones = np.array([[57.5, 74.5]])
+    path = _drive(agent, frame, (57.5 - EGO_LENGTH / 2.0 - 0.1, 0.0, 0.0, 0.0), 50,
+                  lambda s: ([[0.0, 1.0]], {}), conflict_zones=zones)
+    assert path[-1, 0] > zones[0, 1] + 5.0  # through the turn within 10 s
+    assert np.abs(path[:, 2]).max() < 0.5
+
+
+def test_the_ego_changes_into_the_lane_its_route_turns_from(agent):
+    """Two lanes; the route leaves the road by the left one (route_lane 3.2 m): the ego, on the
+    right one, changes over and stays; with no route lane it stays where it is."""
+    two = [[0.0, 1.0], [3.2, 1.0]]
+    path = _drive(agent, EAST, (10.0, 10.0, 0.0, 0.0), 40, lambda s: (two, {}), route_lane=3.2)
+    assert abs(path[-1, 2] - 3.2) < 0.3 and abs(path[-1, 3]) < 0.3
+    agent2 = make_agent(agent.model.scenario, 0)
+    path = _drive(agent2, EAST, (10.0, 10.0, 0.0, 0.0), 40, lambda s: (two, {}))
+    assert np.abs(path[:, 2]).max() < 0.3
+
+
+def test_the_ego_follows_a_lane_that_crosses_the_frame(agent):
+    """The route's centre line moves 3.2 m to the left over 60 m (SUMO: the route changes lanes
+    along an edge) while the ego stays in the left lane: in the frame that lane comes towards
+    r = 0 as lane_ahead says; the ego follows it within 0.5 m (without lane_ahead it lagged 1.1 m)."""
+    def offset(s):
+        u = np.clip((s - 30.0) / 60.0, 0.0, 1.0)
+        return 3.2 * (1.0 - u * u * (3.0 - 2.0 * u))
+
+    def lanes_at(s):
+        ahead = offset(s + LANE_AHEAD_STEP * np.arange(17))
+        return [[offset(s) - 3.2, 1.0], [offset(s), 1.0]], {"lane_ahead": np.stack([ahead - 3.2, ahead]),
+                                                            "route_lane": offset(s)}
+    path = _drive(agent, EAST, (10.0, 12.0, 3.2, 0.0), 50, lanes_at)
+    lane = np.array([offset(s) for s in path[:, 0]])
+    assert path[-1, 0] > 100.0 and np.abs(path[:, 2] - lane).max() < 0.5
+
+
+def test_a_car_on_a_bend_is_predicted_along_it_only_as_far_as_the_bend_turns(agent):
+    """A car at 8 m/s on a bend of 6 m radius that turns 90 degrees more: over 4 s it goes round
+    the quarter circle, then straight on (heading +90 degrees); without the limit it would circle."""
+    one = lambda v: np.array([v])  # noqa: E731
+    x, y, vx, vy, h = agent.model.predict(one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0),
+                                          20, one(np.pi / 2))
+    assert h[0, -1] == pytest.approx(np.pi / 2) and vx[0, -1] == pytest.approx(0.0, abs=1e-9)
+    arc = 6.0 * np.pi / 2  # [m] of the quarter circle; then straight north from (6, 6)
+    assert x[0, -1] == pytest.approx(6.0) and y[0, -1] == pytest.approx(6.0 + 32.0 - arc)
+    _, _, _, _, free = agent.model.predict(one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0), 20)
+    assert free[0, -1] == pytest.approx(32.0 / 6.0)  # the full circle and more
+
+
+def test_past_the_road_s_end_is_off_the_road(agent):
+    """With road_end (SUMO: the route's end) a path whose front passes it is off the road at each
+    step beyond, as heavily as leaving the road sideways; without it nothing changes."""
+    model = agent.model
+    model.condition(np.zeros((2, model.state_dim)), _observe(EAST, (80.0, 5.0, 0.0, 0.0), [[0.0, 1.0]], road_end=100.0))
+    ss = np.array([[95.0, 97.0, 99.0, 101.0]])
+    lp = model.lane_log_prob(np.zeros_like(ss), ss)
+    exit_cost = float(model.preferences.road_exit.log_prob(np.array(True)))  # as for leaving the road sideways
+    assert exit_cost < -100.0
+    assert lp[0, 0] == lp[0, 1] and lp[0, 2] == pytest.approx(lp[0, 0] + exit_cost) == lp[0, 3]  # front past 100 m
+    model.condition(np.zeros((2, model.state_dim)), _observe(EAST, (80.0, 5.0, 0.0, 0.0), [[0.0, 1.0]]))
+    assert np.all(model.lane_log_prob(np.zeros_like(ss), ss) == lp[0, 0])

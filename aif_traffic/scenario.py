@@ -679,13 +679,9 @@ PROFILES: dict[str, dict[str, dict[str, Any]]] = {
                         "lane_keeping": "triangular", "steering_rate": {"mean": 0.0, "std": 0.005}},
         "planner": {"candidates": False, "contingency": False, "lateral_prediction": "rollouts"},
     },
-    # the time-sharing kind's own defaults since issue 15 (the name is kept for the files that set it)
-    "glance": {
-        "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005], "glance_acquisition": 0.5},
-        "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
-                        "steering_rate": {"mean": 0.0, "std": 0.015}, "speed": {"mean": 10.0, "std": 2.5}},
-        "planner": {"lateral_prediction": "belief"},
-    },
+    # the time-sharing kind's own defaults since issue 15 (aif_traffic.kinds): the name is kept for the
+    # files that set it, and changes nothing beyond them
+    "glance": {},
 }
 
 

@@ -101,7 +101,7 @@ TIMESHARING = ModelKind(
     defaults={"planner": {"particles": 32, "epistemic": "gaussian", "lateral_prediction": "belief"},
               "world": {"steering_noise": 0.003, "glance_noise": [0.05, 0.005]},
               "preferences": {"lane_keeping_scored": "states", "lane_keeping": "gaussian",
-                              "steering_rate": {"mean": 0.0, "std": 0.015}, "speed": {"mean": 10.0, "std": 2.5}}},
+                              "steering_rate": {"mean": 0.0, "std": 0.015}, "speed": {"mean": 10.0, "std": 2.0}}},
     profiles={"paper": {"preferences": {"speed": {"mean": 10.0, "std": 1.0}}}},  # Table 4's speed preference
     state_dims=(9, 0),
     observation_dims=(2, 0),

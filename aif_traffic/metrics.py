@@ -147,10 +147,11 @@ class Stretch:
         return self.off_steps / self.steps if self.steps else math.nan
 
     def metrics(self) -> dict[str, float]:
-        """``<name>_median_onroad_glance``, ``_median_offroad_glance``, ``_p85_offroad_glance`` [s]
-        (NaN without a glance), ``_eyes_off_road`` (share of steps), ``_mean_speed`` [m/s],
+        """``<name>_median_onroad_glance``, ``_mean_onroad_glance``, ``_median_offroad_glance``,
+        ``_p85_offroad_glance`` [s] (NaN without a glance), ``_eyes_off_road`` (share of steps), ``_mean_speed`` [m/s],
         ``_sdlp`` (std of y there [m]) and ``_lane_exits`` (departures beginning there)."""
         return {f"{self.name}_median_onroad_glance": _stat(self.onroad, 50),
+                f"{self.name}_mean_onroad_glance": float(np.mean(self.onroad)) if self.onroad.size else math.nan,
                 f"{self.name}_median_offroad_glance": _stat(self.offroad, 50),
                 f"{self.name}_p85_offroad_glance": _stat(self.offroad, 85),
                 f"{self.name}_eyes_off_road": self.eyes_off_road,
@@ -194,8 +195,9 @@ def timesharing_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float
     """mean_speed, sdlp (std of y), steering_reversals (steps with |δ| > 0.0025 rad, as the paper
     defines them), offroad_glances per minute, mean_offroad_glance [s], eyes_off_road (fraction of
     steps), lane_exits (count of departures from the lane); of the completed glances
-    (:func:`glance_durations`): median_onroad_glance, median_offroad_glance and p85_offroad_glance
-    [s] (NaN without one), and eyes_off_road_time (seconds off road per 30 s).  With
+    (:func:`glance_durations`): median_onroad_glance, mean_onroad_glance (the statistic the 2b
+    test uses: a run's median is nearly always a whole number of 0.2 s steps, so medians of
+    different runs tie), median_offroad_glance and p85_offroad_glance [s] (NaN without one), and eyes_off_road_time (seconds off road per 30 s).  With
     ``world.lane_sections``, the same glance measures and the mean speed per stretch
     (:func:`stretch_glances`, :meth:`Stretch.metrics`): ``section<k>_*`` and ``outside_*``."""
     col = lambda name: np.array([r[name] for r in rows], dtype=float)  # noqa: E731
@@ -214,6 +216,7 @@ def timesharing_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float
         "eyes_off_road": float(np.mean(off)),
         "eyes_off_road_time": float(np.mean(off)) * 30.0,
         "median_onroad_glance": _stat(on_glances, 50),
+        "mean_onroad_glance": float(np.mean(on_glances)) if len(on_glances) else math.nan,
         "median_offroad_glance": _stat(off_glances, 50),
         "p85_offroad_glance": _stat(off_glances, 85),
         "lane_exits": int(np.sum(exits[1:] & ~exits[:-1]) + int(exits[0])),

@@ -29,18 +29,19 @@ SCENARIO_2 = {"baseline": "timesharing_baseline.toml", "vts": "timesharing_vts.t
 DEMAND = "demand"  # the sim whose lane sections the stretch tables and Fig. 14 split
 # per stretch: (metric of metrics.Stretch.metrics without its prefix, label, expected sign of section - outside)
 STRETCH_CLAIMS = (("median_onroad_glance", "on-road glances longer", 1),
+                  ("mean_onroad_glance", "on-road glances longer (mean)", 1),
                   ("median_offroad_glance", "off-road glances shorter", -1),
                   ("p85_offroad_glance", "off-road 85th percentile shorter", -1),
                   ("eyes_off_road", "eyes-off-road share lower", -1),
                   ("mean_speed", "speed lower", -1))
 METRICS_1 = ("resolve_time", "min_speed", "max_left", "pass_time", "conflict")
 METRICS_2 = ("mean_speed", "sdlp", "steering_reversals", "offroad_glances", "mean_offroad_glance",
-             "median_onroad_glance", "p85_offroad_glance", "eyes_off_road", "lane_exits")
+             "median_onroad_glance", "mean_onroad_glance", "p85_offroad_glance", "eyes_off_road", "lane_exits")
 # (claim, sim a, sim b, metric, expected sign of b - a): the paper's 2a and 2b directions
 CLAIMS_2 = (("2a: VTS raises SDLP", "baseline", "vts", "sdlp", 1),
             ("2a: VTS lowers speed", "baseline", "vts", "mean_speed", -1),
             ("2b: narrow lane lowers speed", "vts", "narrow", "mean_speed", -1),
-            ("2b: narrow lane lengthens on-road glances", "vts", "narrow", "median_onroad_glance", 1),
+            ("2b: narrow lane lengthens on-road glances", "vts", "narrow", "mean_onroad_glance", 1),
             ("2b: narrow lane shortens off-road glances", "vts", "narrow", "mean_offroad_glance", -1))
 HEATMAP_GAZE = {True: (-5.0, -7.0, -10.0), False: (-5.0, -7.0, -9.0, -11.0)}
 HEATMAP_SPEED_STD = {True: (0.5, 1.0, 2.0), False: (0.5, 1.0, 2.0, 4.0)}

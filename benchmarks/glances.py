@@ -1,6 +1,6 @@
 """Scenario 2 glance statistics and the 2a/2b comparisons, the time-sharing defaults and the paper profile.
 
-    python benchmarks/glances.py --seeds 10 --workers 2
+    python benchmarks/glances.py --seeds 10 --workers 2 [--first 10]
 
 Prints per condition the means over seeds of speed, SDLP, eyes-off-road share, the pooled
 completed-glance medians / 85th percentiles, and per claim Welch's two-sided t-test and Cohen's d
@@ -26,7 +26,8 @@ CONDITIONS = {
 }
 CLAIMS = (("2a SDLP up", "baseline", "vts", "sdlp", 1), ("2a speed down", "baseline", "vts", "mean_speed", -1),
           ("2b speed down", "vts", "narrow", "mean_speed", -1),
-          ("2b on-road glance up", "vts", "narrow", "median_onroad_glance", 1),
+          ("2b on-road glance up (per-run mean)", "vts", "narrow", "mean_onroad_glance", 1),
+          ("2b on-road glance up (per-run median)", "vts", "narrow", "median_onroad_glance", 1),
           ("2b off-road glance down", "vts", "narrow", "median_offroad_glance", -1))
 
 
@@ -41,8 +42,9 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--first", type=int, default=0, help="the first seed (seeds first .. first + seeds - 1)")
     args = ap.parse_args()
-    jobs = [(k, n, s) for k, n in CONDITIONS.items() for s in range(args.seeds)]
+    jobs = [(k, n, s) for k, n in CONDITIONS.items() for s in range(args.first, args.first + args.seeds)]
     res: dict = {}
     with ProcessPoolExecutor(args.workers) as pool:
         for key, seed, m, on, off in pool.map(_run, jobs):

@@ -121,13 +121,14 @@ def test_paper_claims_over_five_seeds(runs):
 
 
 def test_the_eyes_stay_on_the_road_longer_in_the_narrow_stretch(runs):
-    """timesharing_demand from x = 115 m (2 m wide from 120 m) against the same start on its 3 m
-    lane, 8 s, seeds 0-2 pooled: the driver looks at the road more where the lane is narrow
-    (measured over seeds 0-5: a share of 0.27-0.37 of the steps against 0.22-0.34, higher in 4 of
-    6 seeds and pooled), and the CSV's lane exits are judged against the local width."""
+    """timesharing_demand from x = 95 m (narrowing from 100 m, 2 m wide from 120 m) against the
+    same start on its 3 m lane, 11 s (through the narrow stretch), seeds 0-2 pooled: the driver
+    looks at the road more where the lane is narrow (measured over seeds 0-5: a share of 0.32-0.39
+    of the steps against 0.29-0.32, higher in 5 of 6 seeds, equal in one), and the CSV's lane
+    exits are judged against the local width."""
     from aif_traffic.geometry import lane_half_width
 
-    start = ("duration=8.0", "ego.x=115.0")
+    start = ("duration=11.0", "ego.x=95.0")
     narrow = [runs("timesharing_demand.toml", seed, start) for seed in FAST_SEEDS]
     wide = [runs("timesharing_demand.toml", seed, start + ("world.lane_sections=[]",)) for seed in FAST_SEEDS]
     share = lambda trajs: np.mean([np.mean(t.column("gaze")) for t in trajs])  # noqa: E731

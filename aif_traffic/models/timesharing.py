@@ -46,7 +46,7 @@ from scipy.special import ndtr
 from aif_traffic.agent.efe import loo_kde_information, particle_variance, variance_information
 from aif_traffic.agent.model import ActionSpace, Rollout
 from aif_traffic.compiled import use_compiled
-from aif_traffic.models import glance_kernel
+from aif_traffic.models import glance_kernel, timesharing_kernel
 from aif_traffic.models.glance import SETTLED, belief_course, dwell_after, glance_noise
 from aif_traffic.agent.preferences import Absolute, Bernoulli, Gaussian, Triangular
 from aif_traffic.geometry import lane_half_width
@@ -60,7 +60,7 @@ STATE_DIM = 9
 _NODES, _NODE_WEIGHTS = np.polynomial.hermite_e.hermegauss(5)
 _NODE_WEIGHTS = _NODE_WEIGHTS / _NODE_WEIGHTS.sum()
 CENTRE_TIMES = (2.5, 4.0)  # [s] the centring candidates' settling times
-SPEED_DROPS = (0.5,)  # [m/s] candidate slow-downs below the current speed
+SPEED_DROPS = (0.25, 0.5, 1.0)  # [m/s] candidate slow-downs below the current speed
 GAZE_LOOKS = (1, 2, 3)  # candidate glances on the road [steps]
 GAZE_AWAYS = (3, 5, 7, 9)  # candidate glances away [steps]
 
@@ -353,14 +353,25 @@ class TimesharingModel:
 
         mean_y, var_y: (M, H) [m, m²]; on_road: (M, H); half: (M, H) the lane's half width at each
         step [m] (None: ``world.lane_width`` / 2).  Lane keeping is E log P(y) by Gauss-Hermite
-        quadrature (at every step, or at on-road steps only); lane exit the probability of
-        |y| > W/2 times its penalty.  Returns (M, H).
+        quadrature, in closed form for the Gaussian preference (at every step, or at on-road steps
+        only); lane exit the probability of |y| > W/2 times its penalty.  The Gaussian's values
+        have a compiled twin (:func:`aif_traffic.models.timesharing_kernel.lane_values`).
+        Returns (M, H).
         """
         pref = self.preferences
         half = self.half_width if half is None else half
-        sd = np.sqrt(np.maximum(var_y, 0.0))
-        nodes = mean_y[..., None] + sd[..., None] * _NODES  # (M, H, n)
-        keep = self.lane_keeping(nodes, half if np.ndim(half) == 0 else half[..., None]) @ _NODE_WEIGHTS
+        if self.compiled and self.lane_shape == "gaussian":
+            return timesharing_kernel.lane_values(
+                np.ascontiguousarray(mean_y, dtype=float), np.ascontiguousarray(var_y, dtype=float),
+                np.ascontiguousarray(on_road, dtype=bool), np.ascontiguousarray(np.broadcast_to(half, mean_y.shape), dtype=float),
+                self.spread, self.lane_keeping_constant, self.scored_always, pref.lane_exit.penalty)
+        var_y = np.maximum(var_y, 0.0)
+        sd = np.sqrt(var_y)
+        if self.lane_shape == "gaussian":  # E log N(y; 0, s²) in closed form: -(μ² + σ²) / 2s² + const
+            keep = -0.5 * (mean_y * mean_y + var_y) / (2.0 * self.spread * half) ** 2 + self.lane_keeping_constant
+        else:
+            nodes = mean_y[..., None] + sd[..., None] * _NODES  # (M, H, n)
+            keep = self.lane_keeping(nodes, half if np.ndim(half) == 0 else half[..., None]) @ _NODE_WEIGHTS
         if not self.scored_always:
             keep = np.where(on_road, keep, 0.0)
         sd = np.maximum(sd, 1e-9)

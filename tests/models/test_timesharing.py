@@ -207,3 +207,32 @@ def test_gaussian_lane_keeping_is_tighter_in_a_narrow_stretch_with_one_constant(
     np.testing.assert_allclose(wide[1] - wide[0], -0.5 * (0.3 / (0.125 * 3.0)) ** 2)
     far = m.lane_keeping(np.array([1.0, 2.0, 4.0]), 1.5)
     assert far[0] > far[1] > far[2]  # keeps pulling back from outside the lane (no floor)
+
+
+def test_gaussian_lane_values_are_the_quadrature_in_closed_form_and_the_compiled_twin_agrees(scenarios_dir):
+    """The closed-form E log N of the Gaussian preference equals the Gauss-Hermite quadrature of
+    the same density (exact for a quadratic), and timesharing_kernel.lane_values agrees with the
+    numpy reference, lane exit included, on a lane of one width and along a narrow stretch, with
+    lane keeping at every step and at on-road steps only."""
+    from aif_traffic import compiled
+    from aif_traffic.models import timesharing, timesharing_kernel
+
+    rng = np.random.default_rng(3)
+    mean_y, var_y = rng.normal(0.0, 0.8, (12, 20)), rng.uniform(0.0, 0.3, (12, 20)) ** 2
+    on_road = rng.random((12, 20)) < 0.5
+    for sets in ([], ["preferences.lane_keeping_scored=observations"]):
+        m = TimesharingModel(load_scenario(scenarios_dir / "timesharing_glance.toml", overrides=["planner.compiled=false", *sets]))
+        for half in (None, rng.uniform(1.0, 1.5, (12, 20))):
+            got = m.lane_values(mean_y, var_y, on_road, half)
+            w = m.half_width if half is None else half
+            nodes = mean_y[..., None] + np.sqrt(var_y)[..., None] * timesharing._NODES
+            keep = m.lane_keeping(nodes, w if half is None else w[..., None]) @ timesharing._NODE_WEIGHTS
+            keep = keep if not sets else np.where(on_road, keep, 0.0)
+            exit_p = timesharing.ndtr((-w - mean_y) / np.sqrt(var_y)) + timesharing.ndtr((mean_y - w) / np.sqrt(var_y))
+            np.testing.assert_allclose(got, keep + exit_p * m.preferences.lane_exit.penalty, rtol=1e-9, atol=1e-9)
+            assert np.ptp(got) > 1.0  # the check compares values that differ, exits among them
+            if compiled.available():
+                twin = timesharing_kernel.lane_values(mean_y, var_y, on_road, np.broadcast_to(w, mean_y.shape).astype(float),
+                                                      m.spread, m.lane_keeping_constant, m.scored_always,
+                                                      m.preferences.lane_exit.penalty)
+                np.testing.assert_allclose(twin, got, rtol=1e-12, atol=1e-9)

@@ -94,6 +94,7 @@ class Observation:
     road_end: float = float("nan")  # [m] s along the route where the road ends (SUMO: the route's end; beyond it is off the road; NaN: none)
     lanes_end: float = float("nan")  # [m] s along the route where lanes end (SUMO: the junction ahead; NaN: unknown)
     route_lane: float = float("nan")  # [m] centre offset (one of lanes' rows) of the lane the route leaves the ego's road by (SUMO, several lanes; NaN: any lane)
+    walls: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))  # (W, 4) [x0, y0, x1, y1] [m] in the road frame: walls that block the line of sight (Scenario 1 on SUMO: the net's building polygons near the route)
 
 
 NAN = float("nan")

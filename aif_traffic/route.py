@@ -124,6 +124,32 @@ class RouteFrame:
         r = (d[k, 0] * (p[1] - a[k, 1]) - d[k, 1] * (p[0] - a[k, 0])) / seg_len[k]
         return float(self.s[k] + t_clip[k] * seg_len[k]), float(r)
 
+    def to_frame_points(self, points: np.ndarray, chunk: int = 256) -> np.ndarray:
+        """:meth:`to_frame` of many road-frame points at once: (N, 2) [m] -> (N, 2) (s, r) [m],
+        the same operations per point (``chunk`` points at a time bounds the (chunk, K) arrays)."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        if self.identity:
+            return pts.copy()
+        a = np.stack([self.x[:-1], self.y[:-1]], axis=1)
+        d = np.stack([np.diff(self.x), np.diff(self.y)], axis=1)
+        seg_len = np.linalg.norm(d, axis=1)
+        first, last = 0, d.shape[0] - 1
+        out = np.empty_like(pts)
+        for i in range(0, pts.shape[0], chunk):
+            p = pts[i:i + chunk, None, :]  # (n, 1, 2)
+            t = np.einsum("nij,ij->ni", p - a, d) / seg_len**2  # (n, K-1)
+            t_clip = np.clip(t, 0.0, 1.0)
+            t_clip[:, first] = np.minimum(t[:, first], 1.0)
+            t_clip[:, last] = np.maximum(t[:, last], 0.0) if last != first else t[:, last]
+            foot = a + t_clip[..., None] * d
+            k = np.argmin(np.linalg.norm(p - foot, axis=2), axis=1)
+            rows = np.arange(k.shape[0])
+            q = p[:, 0, :]
+            r = (d[k, 0] * (q[:, 1] - a[k, 1]) - d[k, 1] * (q[:, 0] - a[k, 0])) / seg_len[k]
+            out[i:i + chunk, 0] = self.s[k] + t_clip[rows, k] * seg_len[k]
+            out[i:i + chunk, 1] = r
+        return out
+
 
 @dataclass(frozen=True)
 class Approach:

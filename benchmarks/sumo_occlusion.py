@@ -18,7 +18,12 @@ SCENARIO --seed K --out DIR --fcd`` with SUMO's collision output (``world.sumo_o
 - ``red_lights``: steps in which the ego's front (fcd) crossed a stop line of its route
   (:attr:`SumoRoute.stop_lines`) whose light showed red or amber at the step's start (the net's
   static programs, ``tlLogic`` phases and offset);
-- ``min_speed_before``: the lowest speed [m/s] before the ego's centre passes the site (the CSV);
+- ``red_wait``, ``line_gap``: the time [s] the ego's front stood (fcd, under 0.1 m/s) within 10 m
+  before a stop line of its route whose light showed red or amber, and the shortest distance
+  [m] from its front to such a line then (NaN: it never stood at one);
+- ``min_speed_before``: the lowest speed [m/s] before the ego's centre passes the site (the CSV),
+  from where its front passed the route's last stop line before the site (the pedestrian's part of
+  the drive; the whole approach on a route without lights);
 - ``behind``: for a present pedestrian, its lateral clearance [m] to the left of the ego's body
   when the ego's front reaches the pedestrian's s (road_users.csv; > 0: the pedestrian has
   crossed the ego's path, the ego passes behind it);
@@ -26,6 +31,7 @@ SCENARIO --seed K --out DIR --fcd`` with SUMO's collision output (``world.sumo_o
 
     .venv/bin/python benchmarks/sumo_occlusion.py                       # seeds 0-4, markdown table
     .venv/bin/python benchmarks/sumo_occlusion.py --seeds 1 --set ego.lateral=true
+    .venv/bin/python benchmarks/sumo_occlusion.py --set world.sumo_warmup=10 --set duration=50   # red on arrival
 """
 
 from __future__ import annotations
@@ -70,6 +76,8 @@ class Run:
     sumo_collisions: int = 0
     red_lights: int = 0
     light_at_line: str = ""
+    red_wait: float = 0.0
+    line_gap: float = math.nan
     resolve_time: float = math.nan
     min_speed: float = math.nan
     min_speed_before: float = math.nan
@@ -165,11 +173,20 @@ def run_one(path: Path, seed: int, out: Path, sets: list[str]) -> Run:
                 states.append(f"{line.tls}:{state}@{t1 - DT:.1f}s")
                 res.red_lights += state in "rRyY"
     res.light_at_line = " ".join(states)
+    gaps = []
+    for (t0, *_), (t1, *_), a, b in zip(track, track[1:], fronts, fronts[1:]):
+        for line in route.stop_lines:
+            if b - a < 0.1 * DT and 0.0 <= line.s - b <= 10.0 and light_state(programs[line.tls], t0, line.link) in "rRyYu":
+                res.red_wait += t1 - t0
+                gaps.append(line.s - b)
+    res.line_gap = min(gaps) if gaps else math.nan
     # the driver's side: its speeds before the site, and a present pedestrian's clearance
     with open(sumo / f"seed{seed}.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     site = scenario.world.pedestrian_sites[0]
-    before = [float(r["speed"]) for r in rows if float(r["x"]) <= site.x]
+    lines = [line.s for line in setup.route.stop_lines if line.s < site.x]
+    after = max(lines) if lines else -math.inf  # road x: the route's last stop line before the site
+    before = [float(r["speed"]) for r in rows if float(r["x"]) <= site.x and float(r["x"]) + EGO_LENGTH / 2.0 > after]
     res.min_speed_before = min(before) if before else math.nan
     if site.present:
         with open(sumo / f"seed{seed}.road_users.csv", newline="") as f:
@@ -185,14 +202,14 @@ def run_one(path: Path, seed: int, out: Path, sets: list[str]) -> Run:
 
 def table(runs: list[Run]) -> str:
     head = ("| scenario | seed | ok | reached (front to end, m) | max lane offset (m) at s, lane | collision / SUMO's "
-            "| red lights (light at the line) | resolve s | min speed before the site | min ped gap | passes behind (m) "
-            "| decision / SUMO step ms | error |")
-    rows = [head, "|" + "---|" * 13]
+            "| red lights (light at the line) | stood at red (s) / front to line (m) | resolve s "
+            "| min speed before the site | min ped gap | passes behind (m) | decision / SUMO step ms | error |")
+    rows = [head, "|" + "---|" * 14]
     for r in runs:
         rows.append(f"| {r.scenario} | {r.seed} | {'yes' if r.ok else 'NO'} | {'yes' if r.reached else 'no'} "
                     f"({r.end_gap:.1f}) | {r.offset:.3f} at {r.offset_s:.0f}, {r.offset_lane} "
                     f"| {'yes' if r.collision else 'no'} / {r.sumo_collisions} | {r.red_lights} ({r.light_at_line}) "
-                    f"| {r.resolve_time:.1f} | {r.min_speed_before:.2f} | {r.min_ped_gap:.2f} | {r.behind:.2f} "
+                    f"| {r.red_wait:.1f} / {r.line_gap:.2f} | {r.resolve_time:.1f} | {r.min_speed_before:.2f} | {r.min_ped_gap:.2f} | {r.behind:.2f} "
                     f"| {r.decision_ms:.0f} / {r.sumo_step_ms:.1f} | {r.error}{' (traceback)' if r.traceback else ''} |")
     return "\n".join(rows)
 

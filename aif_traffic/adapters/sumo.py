@@ -55,9 +55,11 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from aif_traffic import geometry
+from aif_traffic.adapters.sumo_buildings import building_walls, road_walls
+from aif_traffic.adapters.sumo_lights import light_states, runs_red
 from aif_traffic.adapters.sumo_messages import SumoMessages
 from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare
-from aif_traffic.adapters.sumo_users import SumoRoadUsers, SumoUser
+from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
 from aif_traffic.models.glance import SETTLED, dwell_after, glance_noise
@@ -422,6 +424,15 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
     all in the road frame (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`; on a route off +x
     its lane frame: the ego's x, the sites' and the occluders' are s along the route, y is r).
 
+    The sensor's line of sight to the sites and the pedestrians is blocked by the occluders (the
+    stopped and parked vehicles SUMO has) and by the walls of the configuration's building
+    polygons near the route (:func:`sumo_buildings.road_walls`, in the road frame; also given to
+    the driver, ``Observation.walls``).  The route's traffic lights within ``SENSOR_RANGE`` ahead
+    are seen (``Observation.stop_lines``: the stop line's road x and its state, 1 red, 0.5 amber,
+    0 green; :mod:`aif_traffic.adapters.sumo_lights`); a step in which the ego's front crosses the
+    line of a light that was red when the step began is logged as a warning and counted
+    (``red_light_runs``).
+
     For the record (``<run>.road_users.csv`` and the sidecar's ``road``, drawn by ``aif-traffic
     animate``), the sensor also reads SUMO's road users in range and which of them are in line of
     sight (``Observation.road_users``; the occlusion driver does not use them)."""
@@ -436,6 +447,14 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         self.sites = np.array([[p.x, p.y] for p in self.setup.sites], dtype=float).reshape(-1, 2)
         self.present = [p.present for p in self.setup.sites]
         self.walks = list(self.setup.walks)  # per site: how its person enters and crosses (sumo_sites.SiteWalk)
+        self.walls = road_walls(building_walls(self.setup.files), self.road, self.route.x_range, NEAR_ROUTE)
+
+    @classmethod
+    def check(cls, scenario: Scenario) -> list[str]:
+        """:meth:`SumoWorld.check`, and the building polygons of the additional files read."""
+        setup = prepare(scenario, cls.default_config)
+        building_walls(setup.files)
+        return list(setup.warnings)
 
     def _init_state(self, seed: int) -> None:
         ego, route = self.scenario.ego, self.route
@@ -446,15 +465,27 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         self._walked: dict[int, float] = {}  # per straight walker still walking: the distance it has walked [m]
         self._conflict = False
         self._ids, self._kinds, self._users = {}, {}, []  # SUMO's road users (SumoRoadUsers)
+        self.red_light_runs = 0
 
     def _advance(self, action: Action) -> None:
         s = self.state
+        lights = self._lights()
         x, vx, ax, y, vy, ay = step_point_mass(s["x"], s["vx"], s["y"], s["vy"], action.acceleration,
                                                action.lateral_acceleration, DT)
         if self._collided:
             vx = vy = ax = ay = 0.0
             x, y = s["x"], s["y"]
+        if runs_red(lights, s["x"] + EGO_LENGTH / 2.0, float(x) + EGO_LENGTH / 2.0):
+            self.red_light_runs += 1
+            log.warning("the ego's front crossed a red light's stop line at t = %.1f s", self.t + DT)
         self.state = {"x": float(x), "y": float(y), "vx": float(vx), "vy": float(vy), "ax": float(ax), "ay": float(ay)}
+
+    def _lights(self) -> list[tuple[float, float]]:
+        """(road x of the stop line [m], state) of the route's traffic lights ahead of the ego's rear
+        within SENSOR_RANGE (:func:`sumo_lights.light_states`)."""
+        if not self.route.stop_lines:
+            return []
+        return light_states(self.traci, self.route.stop_lines, self.state["x"], SENSOR_RANGE)
 
     def _pose(self) -> tuple[float, float, float, float]:
         s = self.state
@@ -542,11 +573,11 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         peds = self.pedestrian_positions()
         d = self.scenario.preferences.conflict_reach  # from the ego's centre along x
         self._conflict = any(self._in_path(k, p) and abs(s["x"] - p[0]) < d for k, p in peds.items())
-        site_visible = geometry.line_of_sight(eye, self.sites, boxes) if len(self.sites) else np.zeros(0, bool)
+        site_visible = self._in_sight(eye, self.sites, boxes) if len(self.sites) else np.zeros(0, bool)
         observed, present, position = [], [], []
         for k in range(len(self.sites)):
             p = peds.get(k)
-            ped_visible = p is not None and bool(geometry.line_of_sight(eye, p, boxes))
+            ped_visible = p is not None and bool(self._in_sight(eye, p, boxes))
             observed.append(bool(site_visible[k]) or ped_visible)
             present.append(ped_visible)
             position.append(p if ped_visible else [NAN, NAN])
@@ -560,7 +591,16 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
             lane_exit=abs(s["y"]) > self.half_width, crossed_left=s["y"] > self.half_width,
             crossed_right=s["y"] < -self.half_width,
             road_users=tuple(self._road_user(u) for u in self.visible_users()),
+            stop_lines=np.array(self._lights(), dtype=float).reshape(-1, 2), walls=self.walls,
         )
+
+    def _in_sight(self, eye: np.ndarray, target: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+        """Line of sight from ``eye`` (2,) to ``target`` (..., 2) past the occluders ``boxes`` (B, 5)
+        and the building walls (road frame) -> (...) bool."""
+        seen = geometry.line_of_sight(eye, target, boxes)
+        if self.walls.shape[0]:
+            seen = seen & ~geometry.segments_cross_walls(eye, target, self.walls)
+        return seen
 
     def lane_lines(self) -> list[dict]:
         """The net's lanes in the road frame, for drawing (:meth:`SumoRoadUsers.lane_lines`); in a

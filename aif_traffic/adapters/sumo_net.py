@@ -35,7 +35,7 @@ import numpy as np
 
 from aif_traffic.adapters.sumo_sites import SiteWalk, crossing_sites, site_walk
 from aif_traffic.adapters.sumo_options import ParsedOption, parse_options
-from aif_traffic.adapters.sumo_route import build_route, passenger_connections, passenger_lanes
+from aif_traffic.adapters.sumo_route import StopLine, build_route, passenger_connections, passenger_lanes
 from aif_traffic.route import RouteFrame
 from aif_traffic.resources import DATA
 from aif_traffic.scenario import EGO_LENGTH, PedestrianSite, Scenario, ScenarioError, check_scenario
@@ -121,7 +121,9 @@ class EgoRoute:
     centre [m] (along x; 0 in a route frame); x_range: road x of the ego lane's start on the first
     edge and end on the last [m]; start_x: the ego's centre at the start, road frame [m];
     start_speed [m/s]; frame: the road frame (:class:`RoadFrame`); lanes: the lanes the ego drives,
-    in order (each edge's ego lane; in a route frame its junctions' internal lanes too).
+    in order (each edge's ego lane; in a route frame its junctions' internal lanes too);
+    stop_lines: the route's traffic lights (:class:`~aif_traffic.adapters.sumo_route.StopLine`),
+    each at its stop line's road x [m] (s in a route frame, SUMO x along +x).
     """
 
     edges: tuple[str, ...]
@@ -133,6 +135,7 @@ class EgoRoute:
     start_speed: float
     frame: RoadFrame = RoadFrame()
     lanes: tuple[str, ...] = ()
+    stop_lines: tuple[StopLine, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -305,7 +308,8 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
         start_x = first.frame_s(ego.depart_pos) - EGO_LENGTH / 2.0
     speed = ego.speed if ego.depart_speed is None else ego.depart_speed
     lanes = tuple(dict.fromkeys(p.lane for p in route.pieces))
-    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes)
+    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes,
+                    route.stop_lines)
 
 
 def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
@@ -321,7 +325,22 @@ def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:
     start_x = _start_x(scenario, first, x_range, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
     lanes = tuple(e.getLanes()[-1].getID() for e in edges)
-    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed, RoadFrame(offset), lanes)
+    return EgoRoute(tuple(ids), key, first.getID(), offset, x_range, start_x, speed, RoadFrame(offset), lanes,
+                    _along_x_stop_lines(edges))
+
+
+def _along_x_stop_lines(edges: list) -> tuple[StopLine, ...]:
+    """The traffic lights of a route along +x: per pair of consecutive edges whose connection from
+    the ego lane (the first edge's leftmost; to the next edge's leftmost where there is one) a
+    light controls, a stop line at the SUMO x of the ego lane's end."""
+    out = []
+    for a, b in zip(edges, edges[1:]):
+        lane, onto = a.getLanes()[-1], b.getLanes()[-1]
+        links = sorted((c for c in a.getConnections(b) if c.getFromLane() == lane), key=lambda c: c.getToLane() != onto)
+        if links and links[0].getTLSID():
+            out.append(StopLine(s=float(lane.getShape()[-1][0]), tls=links[0].getTLSID(),
+                                link=int(links[0].getTLLinkIndex())))
+    return tuple(out)
 
 
 def route_length_warnings(scenario: Scenario, route: EgoRoute) -> tuple[str, ...]:

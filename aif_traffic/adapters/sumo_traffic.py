@@ -42,6 +42,7 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
+from aif_traffic.adapters.sumo_lights import light_states, runs_red
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lane_turn_left, lanes_beside, lanes_end, route_lane
@@ -57,8 +58,6 @@ LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies'
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
 LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
-# SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
-LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
 NAN = float("nan")
 log = logging.getLogger(__name__)
 
@@ -205,10 +204,9 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         its front crossed a red stop line on the way."""
         s, vs, r, vr = self.state
         a_s, a_r = (-vs / DT, -vr / DT) if self._collided else (action.acceleration, action.lateral_acceleration)
-        red = [line for line, state in self._lights(s) if state >= 1.0]
+        lights = self._lights(s)
         s, vs, a_s, r, vr, a_r = step_car_mass(s, vs, r, vr, a_s, a_r, DT)
-        front0, front1 = self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0
-        self._red_run = any(front0 <= line < front1 for line in red)
+        self._red_run = runs_red(lights, self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0)
         self.red_light_runs += int(self._red_run)
         self.state = np.array([float(s), float(vs), float(r), float(vr)])
         self.accel = np.array([float(a_s), float(a_r)])
@@ -305,14 +303,9 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     # -- the route ------------------------------------------------------------------------------
     def _lights(self, s: float) -> list[tuple[float, float]]:
         """(s of the stop line [m], state) of the route's traffic lights whose line lies ahead of
-        the ego's rear and within SENSOR_RANGE of its centre (s [m]): LIGHT_STATE of the route's
-        connection, 1 red, 0.5 amber, 0 otherwise."""
-        rows = []
-        for line in self.route.stop_lines:
-            if s - EGO_LENGTH / 2.0 < line.s <= s + SENSOR_RANGE:
-                state = self.traci.trafficlight.getRedYellowGreenState(line.tls)
-                rows.append((line.s, LIGHT_STATE.get(state[line.link] if line.link < len(state) else "", 0.0)))
-        return rows
+        the ego's rear and within SENSOR_RANGE of its centre (s [m]): the state of the route's
+        connection, 1 red, 0.5 amber, 0 otherwise (:func:`sumo_lights.light_states`)."""
+        return light_states(self.traci, self.route.stop_lines, s, SENSOR_RANGE)
 
     def _stop_lines(self, s: float) -> list[tuple[float, float]]:
         """The traffic lights ahead (:meth:`_lights`), then the route's end (always 1) once it is within

@@ -13,6 +13,20 @@ conflict preference scores the first such step of a rollout (an event: passing f
 the zone earns nothing).  Lane exit, |y| > lane_width / 2, is scored at every step, and so is
 (with the conflict penalty) the ego's footprint overlapping an occluder: the paper's point mass
 could otherwise scrape a parked bus while its centre stays inside the lane.
+
+On SUMO the world also gives the driver what its road holds (read from each observation by
+:meth:`OcclusionModel.read_road`): the walls of the net's building polygons near the route
+(``Observation.walls``, road frame), which block the line of sight to a site as an occluder does
+(in the compiled kernel and its numpy twin alike), and the route's traffic lights ahead
+(``Observation.stop_lines``).  A red light stops the driver while it can still stop before the
+line at the braking bound, an amber one while it can at half the bound
+(:func:`aif_traffic.models.stop_lines.must_stop`, the traffic model's rule); the nearest such
+line is then a line its front must stay ``STOP_MARGIN`` behind: the first step of a rollout at
+which the ego's front is beyond that costs the conflict penalty, graded by the speed then and
+spared for lateness as the graded conflict cost is (under either conflict cost: without a slope,
+CEM's samples, which all pass a line 1 m ahead, would be ranked by speed alone), and the
+candidate plans stop there.
+A green light, or none, costs nothing: the driver goes on.
 """
 
 from __future__ import annotations
@@ -28,6 +42,7 @@ from aif_traffic.agent.preferences import Absolute, Gaussian, GradedConflict, Tr
 from aif_traffic.compiled import use_compiled
 from aif_traffic.kinematics import step_point_mass
 from aif_traffic.models.occlusion_kernel import box_constants, occlusion_paths
+from aif_traffic.models.stop_lines import must_stop
 from aif_traffic.records import Action, Observation
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
@@ -37,6 +52,8 @@ EGO_COLUMNS = 6
 SITE_COLUMNS = 3
 OCCLUDER_CLEARANCE = 0.15  # [m] the safe driver's footprint margin around parked vehicles (each side)
 PEDESTRIAN_SIZE = 0.6  # [m] a pedestrian's body in the driver's model (highway-env's is 0.6 x 0.6)
+STOP_MARGIN = 1.0  # [m] the ego's front stays this far behind a stop line it stops at (the traffic model's clearance)
+WALL_MARGIN = 1.0  # [m] walls farther than this outside the box of every sight line of a rollout are left out of it
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
 
 
@@ -74,6 +91,8 @@ class OcclusionModel:
         self.prior = scenario.belief.p_pedestrian
         self.null = pl.kde_null
         self.ego_start = scenario.ego
+        self.walls = np.zeros((0, 4))  # (W, 4) [m] walls that block sight (Observation.walls), road frame
+        self.stop_line = np.inf  # [m] road x the ego's front must not pass, before a stop line it stops at (inf: none)
         self.preferences = OcclusionPreferences(
             speed=Gaussian(pref.speed.mean, pref.speed.std),
             acceleration=Gaussian(pref.acceleration.mean, pref.acceleration.std),
@@ -83,6 +102,8 @@ class OcclusionModel:
         )
         self.graded = None if pref.conflict_cost == "event" else GradedConflict(
             pref.conflict, pref.conflict_floor, pref.conflict_speed, pref.conflict_lateness)
+        # a red stop line's cost is always graded (stop_line_log_prob)
+        self.line_cost = GradedConflict(pref.conflict, pref.conflict_floor, pref.conflict_speed, pref.conflict_lateness)
         lat = pl.lateral_acceleration_bounds if scenario.ego.lateral else (0.0, 0.0)
         self.action_space = ActionSpace(
             names=("acceleration", "lateral_acceleration"),
@@ -122,6 +143,9 @@ class OcclusionModel:
         return out
 
     def condition(self, particles: np.ndarray, obs: Observation) -> np.ndarray:
+        """The ego's state and the pedestrians seen, from the observation (and the road's walls and
+        the stop line to stop at: :meth:`read_road`)."""
+        self.read_road(obs)
         out = particles.copy()
         out[:, :EGO_COLUMNS] = [obs.x, obs.vx, obs.ax, obs.y, obs.vy, obs.ay]
         for k in range(self.n_sites):
@@ -129,6 +153,18 @@ class OcclusionModel:
                 _, cx, cy = self._site_cols(k)
                 out[:, cx], out[:, cy] = obs.ped_position[k]
         return out
+
+    def read_road(self, obs: Observation) -> None:
+        """The walls that block sight (``obs.walls``) and where the ego's front must stay behind
+        (``self.stop_line``; inf: nowhere): ``STOP_MARGIN`` before the nearest stop line ahead that
+        stops the ego (``obs.stop_lines`` [x, state]; :func:`must_stop` with the ego's front, its
+        speed and the braking bound), or the line itself once the front is nearer than that."""
+        self.walls = np.ascontiguousarray(obs.walls, dtype=float).reshape(-1, 4)
+        front, brake = obs.x + EGO_LENGTH / 2.0, -self.action_space.low[0]
+        lines = [float(line) for line, state in np.asarray(obs.stop_lines, dtype=float).reshape(-1, 2)
+                 if must_stop(float(line) - front, obs.vx, float(state), brake)]
+        line = min(lines) if lines else np.inf
+        self.stop_line = line - STOP_MARGIN if front <= line - STOP_MARGIN else line
 
     def log_likelihood(self, particles: np.ndarray, obs: Observation) -> np.ndarray:
         """0 for particles whose pedestrian contexts agree with every observed site, -inf otherwise."""
@@ -175,8 +211,16 @@ class OcclusionModel:
         eye: (..., P, 2); present: (P, K); pos: (P, K, 2); conflict: (..., P) bool.
         Returns (..., P, 3K + 1) (:meth:`observations`).
         """
-        visible = geometry.line_of_sight(eye[..., None, :], pos, self.boxes)  # (..., P, K)
+        visible = self.in_sight(eye[..., None, :], pos, self.walls)  # (..., P, K)
         return self.observations(visible, present, pos, conflict)
+
+    def in_sight(self, eye: np.ndarray, target: np.ndarray, walls: np.ndarray) -> np.ndarray:
+        """Line of sight past the occluders and ``walls`` (W, 4): eye, target broadcastable (..., 2)
+        -> (...) bool."""
+        visible = geometry.line_of_sight(eye, target, self.boxes)
+        if walls.shape[0]:
+            visible = visible & ~geometry.segments_cross_walls(eye, target, walls)
+        return visible
 
     def observations(self, visible: np.ndarray, present: np.ndarray, pos: np.ndarray, conflict: np.ndarray):
         """visible: (..., K) site in line of sight; present (..., K) and pos (..., K, 2) broadcastable
@@ -218,15 +262,16 @@ class OcclusionModel:
         branch_of = np.minimum(np.arange(p_count), tree.shape[1] - 1)
         present, pos = self.ped_state(particles)
         in_path = present & ~geometry.pedestrian_cleared(self.sites[:, 1], pos[..., 1], self.half_width, self.clear_margin)
+        walls = self.walls_in_reach(particles, tree, pos)
         if self.compiled:
             ego = [np.ascontiguousarray(particles[:, c]) for c in (X, VX, Y, VY)]
             xs, vxs, axs, ys, vys, obs, conflict, hits, groups, applied = occlusion_paths(
                 *ego, np.ascontiguousarray(tree, dtype=float), branch_of, self.dt, np.ascontiguousarray(pos), present,
                 in_path, float(self.null), self._frame, self._foot, self.reach, self.footprint[0] / 2.0,
-                self.footprint[1] / 2.0)
+                self.footprint[1] / 2.0, walls)
         else:
             xs, vxs, axs, ys, vys, obs, conflict, hits, groups, applied = self.paths(
-                particles, tree, branch_of, present, pos, in_path)
+                particles, tree, branch_of, present, pos, in_path, walls)
         m, p, _ = xs.shape
         before = np.logical_or.accumulate(conflict, axis=2)
         event = conflict & ~np.concatenate([np.zeros((m, p, 1), dtype=bool), before[:, :, :-1]], axis=2)
@@ -242,6 +287,8 @@ class OcclusionModel:
             + self._conflict_log_prob(event, conflict, particles, speed)
         )
         log_pref = log_pref + pref.conflict.log_prob(hits)
+        if np.isfinite(self.stop_line):
+            log_pref = log_pref + self.stop_line_log_prob(xs, particles, speed)
         if self.graded is not None:  # touching a pedestrian is never graded: the full penalty, once
             touch = self.pedestrian_contact(particles, xs, ys, pos, in_path)
             first = touch & ~np.concatenate([np.zeros((m, p, 1), dtype=bool),
@@ -270,6 +317,41 @@ class OcclusionModel:
         worst = np.maximum(np.where(event, entering, 0.0), np.where(conflict, speed, 0.0)).max(axis=2, keepdims=True)
         return self.graded.log_prob(event, worst, np.arange(h) / h)
 
+    def stop_line_log_prob(self, xs: np.ndarray, particles: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        """log P of passing ``self.stop_line`` (before a red light): ego centres xs and speeds after each
+        step (M, P, H), particles (P, D) -> (M, P, H): the conflict penalty at the first step whose
+        end has the ego's front beyond the line, scaled by the higher of the speeds entering and
+        leaving that step and spared for lateness (:class:`GradedConflict` with the scenario's
+        ``conflict_floor``, ``conflict_speed`` and ``conflict_lateness``, whatever
+        ``conflict_cost`` says: braking harder towards the line always scores better, so CEM
+        finds the stop without candidate plans too), and 0 elsewhere."""
+        m, p, h = xs.shape
+        over = xs + EGO_LENGTH / 2.0 > self.stop_line
+        first = over & ~np.concatenate([np.zeros((m, p, 1), dtype=bool), over[:, :, :-1]], axis=2)
+        start = np.hypot(particles[:, VX], particles[:, VY])[None, :, None]
+        entering = np.concatenate([np.broadcast_to(start, (m, p, 1)), speed[:, :, :-1]], axis=2)
+        return self.line_cost.log_prob(first, np.maximum(entering, speed), np.arange(h) / h)
+
+    def walls_in_reach(self, particles: np.ndarray, plans: np.ndarray, pos: np.ndarray) -> np.ndarray:
+        """The walls (W', 4) that may cross a sight line of a rollout: those whose box comes within
+        ``WALL_MARGIN`` of the box holding every eye position the plans (..., H, 2) can reach from
+        the particles' ego states (the forward speed never below 0) and every target ``pos`` (P, K,
+        2).  A wall outside it crosses no sight line: the rollout sees what it would with all."""
+        if not self.walls.shape[0] or not self.n_sites:
+            return np.zeros((0, 4))
+        t = plans.shape[-2] * self.dt
+        a_hi = max(float(np.max(plans[..., 0])), 0.0)
+        a_lat = float(np.max(np.abs(plans[..., 1])))
+        x0, vx0, y0, vy0 = (particles[:, c] for c in (X, VX, Y, VY))
+        lat = np.abs(vy0) * t + 0.5 * a_lat * t * t
+        lo = np.array([min(x0.min(), pos[..., 0].min()), min((y0 - lat).min(), pos[..., 1].min())]) - WALL_MARGIN
+        hi = np.array([max((x0 + np.maximum(vx0, 0.0) * t + 0.5 * a_hi * t * t).max(), pos[..., 0].max()),
+                       max((y0 + lat).max(), pos[..., 1].max())]) + WALL_MARGIN
+        w = self.walls
+        keep = ((np.maximum(w[:, 0], w[:, 2]) >= lo[0]) & (np.minimum(w[:, 0], w[:, 2]) <= hi[0])
+                & (np.maximum(w[:, 1], w[:, 3]) >= lo[1]) & (np.minimum(w[:, 1], w[:, 3]) <= hi[1]))
+        return np.ascontiguousarray(w[keep])
+
     def pedestrian_contact(self, particles: np.ndarray, xs: np.ndarray, ys: np.ndarray, pos: np.ndarray,
                            in_path: np.ndarray) -> np.ndarray:
         """Whether the ego's body would touch a pedestrian still in its path during each step:
@@ -286,9 +368,10 @@ class OcclusionModel:
         return np.any(along & across & in_path[None, :, None, :], axis=-1)
 
     def paths(self, particles: np.ndarray, plans: np.ndarray, branch_of: np.ndarray, present: np.ndarray,
-              pos: np.ndarray, in_path: np.ndarray):
+              pos: np.ndarray, in_path: np.ndarray, walls: np.ndarray | None = None):
         """The pure-numpy reference of the compiled kernel (step by step over the horizon, whole
-        arrays over plans and particles).  plans: (M, B, H, 2); branch_of: (P,).
+        arrays over plans and particles).  plans: (M, B, H, 2); branch_of: (P,); walls: (W, 4)
+        that block sight besides the occluders (None: none).
 
         Returns ego paths (M, P, H) x 5, observations (M, P, H, 3K + 1), conflict and hits
         (M, P, H), groups (M, P, H) and applied accelerations (M, P, H, 2) (:meth:`group_paths`)."""
@@ -314,7 +397,7 @@ class OcclusionModel:
             near = (ped_x > x_prev[..., None] - self.reach) & (ped_x < x[..., None] + self.reach)  # swept over the step
             conflict[:, :, t] = np.any(near & in_path[None], axis=-1)
             eye = np.stack([x, y], axis=-1)[..., None, :]  # (M, P, 1, 2)
-            visible = geometry.line_of_sight(eye, pos[None], self.boxes)  # (M, P, K)
+            visible = self.in_sight(eye, pos[None], np.zeros((0, 4)) if walls is None else walls)  # (M, P, K)
             obs[:, :, t] = self.observations(visible, present[None], pos[None], conflict[:, :, t])
             rep = self.group_paths(rep, obs[:, :, t])
         return xs, vxs, axs, ys, vys, obs, conflict, self.hits_occluder(xs, ys), groups, applied
@@ -342,12 +425,16 @@ class OcclusionModel:
         speed); one with a zone a stop before it (:meth:`stop_profile` with 100, 80 and 60 % of the
         distance) or an emergency stop.  Every free/stop pairing is a candidate, and so is every
         branch stopping for the nearest zone of any hypothesis (the precautionary plans).  Lateral
-        accelerations are 0: CEM's samples and the warm start explore the lateral."""
+        accelerations are 0: CEM's samples and the warm start explore the lateral.  A stop line the
+        ego must stop at (:meth:`read_road`) is a zone of every hypothesis: its front stays behind
+        ``self.stop_line``."""
         x0, v0 = float(particles[0, X]), float(particles[0, VX])
         present, pos = self.ped_state(particles)
         in_path = present & ~geometry.pedestrian_cleared(self.sites[:, 1], pos[..., 1], self.half_width, self.clear_margin)
         ahead = np.where(in_path & (pos[..., 0] + self.reach > x0), pos[..., 0] - self.reach - x0, np.inf)
         zone = ahead.min(axis=1) if self.n_sites else np.full(particles.shape[0], np.inf)  # (P,)
+        if np.isfinite(self.stop_line):
+            zone = np.minimum(zone, max(self.stop_line - EGO_LENGTH / 2.0 - x0, 0.0))
         low = self.action_space.low[0]
         free = [np.zeros(horizon), self.track_profile(v0, horizon)]
         stop = lambda d: [self.stop_profile(v0, f * d, horizon) for f in (1.0, 0.8, 0.6)] + [  # noqa: E731

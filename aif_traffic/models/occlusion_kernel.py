@@ -2,7 +2,8 @@
 
 One fused loop over (plan, particle, step) that computes what :meth:`OcclusionModel.rollout_paths`
 computes with whole-array numpy operations: the same point mass (:func:`kinematics.step_point_mass`),
-the same Liang-Barsky line of sight (:func:`geometry.segments_cross_boxes`) and the same separating-axis
+the same Liang-Barsky line of sight (:func:`geometry.segments_cross_boxes`), the same segment-wall
+crossing (:func:`geometry.segments_cross_walls`, the walls of buildings) and the same separating-axis
 footprint test (:func:`geometry.footprints_overlap_boxes`), operation for operation, so the two agree
 to the last bit (tests compare them).  Box constants come from :func:`box_constants`.
 """
@@ -41,7 +42,7 @@ def box_constants(boxes: np.ndarray, ego_length: float, ego_width: float) -> tup
 
 @kernel
 def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in_path, null, frame, foot, reach,
-                    half_length, half_width):
+                    half_length, half_width, walls):
     """Ego paths and what they reveal, for open-loop or contingency policies.
 
     x0, vx0, y0, vy0: (P,) ego state per particle; plans: (M, B, H, 2) accelerations, one
@@ -49,7 +50,7 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
     is told apart from the others; targets: (P, K, 2) pedestrian positions; present: (P, K) a
     pedestrian at the site; in_path: (P, K) a present pedestrian not yet across; null: the
     placeholder of an unseen position; reach: a pedestrian in path closer than this along x to the
-    ego's centre is a conflict.
+    ego's centre is a conflict; walls: (W, 4) [x0, y0, x1, y1] that block sight besides the boxes.
     Particles whose observations have agreed so far form a group and act alike: the group follows
     the branch of its lowest-index member (:meth:`OcclusionModel.group_paths` documents the rule).
     Returns xs, vxs, axs (realised), ys, vys (M, P, H); observations (M, P, H, 3K + 1) as
@@ -59,7 +60,7 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
     (M, P, H, 2): the accelerations each particle was given.
     """
     m_plans, horizon = plans.shape[0], plans.shape[2]
-    n_part, n_sites, n_boxes = targets.shape[0], targets.shape[1], frame.shape[0]
+    n_part, n_sites, n_boxes, n_walls = targets.shape[0], targets.shape[1], frame.shape[0], walls.shape[0]
     n_obs = 3 * n_sites + 1
     shape = (m_plans, n_part, horizon)
     xs, vxs, axs, ys, vys = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
@@ -115,6 +116,8 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
                         if inside and t_enter < t_exit:
                             seen = False
                             break
+                    if seen:
+                        seen = not crosses_wall(x, y, targets[p, k, 0], targets[p, k, 1], walls, n_walls)
                     obs[m, p, t, 3 * k] = 1.0 if seen else 0.0
                     obs[m, p, t, 3 * k + 1] = px if seen and present[p, k] else null
                     obs[m, p, t, 3 * k + 2] = targets[p, k, 1] if seen and present[p, k] else null
@@ -129,6 +132,23 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
                         break
             group_paths(rep, obs[m, :, t], new_rep)  # split groups whose members saw different things
     return xs, vxs, axs, ys, vys, obs, conflict, hits, groups, applied
+
+
+@kernel
+def crosses_wall(x, y, tx, ty, walls, n_walls):
+    """Compiled scalar twin of :func:`geometry.segments_cross_walls`: whether the segment (x, y) ->
+    (tx, ty) crosses any of the first ``n_walls`` walls (W, 4), with the same operations."""
+    d0, d1 = tx - x, ty - y
+    for w in range(n_walls):
+        e0, e1 = walls[w, 2] - walls[w, 0], walls[w, 3] - walls[w, 1]
+        r0, r1 = walls[w, 0] - x, walls[w, 1] - y
+        denom = d0 * e1 - d1 * e0
+        if abs(denom) > _PARALLEL_EPS:
+            t = (r0 * e1 - r1 * e0) / denom
+            u = (r0 * d1 - r1 * d0) / denom
+            if t > 0.0 and t < 1.0 and u >= 0.0 and u <= 1.0:
+                return True
+    return False
 
 
 @kernel

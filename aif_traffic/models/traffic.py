@@ -90,6 +90,7 @@ from aif_traffic.kinematics import CRAB, step_car_mass, step_point_mass
 from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
+from aif_traffic.models.stop_lines import must_stop
 from aif_traffic.models.traffic_kernel import site_paths
 from aif_traffic.records import LANE_AHEAD_STEP, Action, Observation, RoadUser
 from aif_traffic.route import RouteFrame
@@ -311,7 +312,7 @@ class TrafficModel:
         s = self._slots(particles)
         for k, (line, state) in enumerate(np.asarray(obs.stop_lines, dtype=float)):
             room = line - (f.s + EGO_LENGTH / 2.0)
-            if state < 0.5 or room <= 0.0 or max(f.vs, 0.0) ** 2 / (brake if state >= 1.0 else 0.5 * brake) > 2.0 * room:
+            if not must_stop(room, f.vs, state, brake):
                 continue
             x, y, h = self.frame.to_world(line + STOP_LINE_DEPTH / 2.0, 0.5 * (lo + hi))
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)

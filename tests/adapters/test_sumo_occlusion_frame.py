@@ -216,3 +216,35 @@ def test_the_ego_leaves_sumo_at_its_routes_end_and_the_run_goes_on(streets, dire
     fronts = traj.column("x") + EGO_LENGTH / 2.0
     assert len(traj.rows) == scenario.steps + 1 and fronts[-1] > 200.0 + 5.0
     assert seen == [bool(f <= 200.0) for f in fronts]  # in SUMO until its front passes the end (at 200 m)
+
+
+def test_the_bus_stop_turn_with_a_red_on_arrival_stops_at_the_line_then_turns_on_green():
+    """With 10 s of warmup instead of 28 the light of the ego's left turn (J, link 12) is red
+    until 25 s of SUMO's time, 15 s into the run: the driver sees it (Observation.stop_lines),
+    stops with its front behind J's stop line (s = 192.8 m) and stands there, turns on the green
+    and then meets the pedestrian as at the shipped timing (stops short of it, lets it cross,
+    touches nothing)."""
+    scenario = load_scenario(TURN_PRESENT, ["world.sumo_warmup=10.0", "duration=33.0"])
+    world = make_world(scenario)
+    seen = []  # per step: the ego's front (road x), the light of its link, what the driver was told
+    try:
+        def observe(w):
+            state = w.traci.trafficlight.getRedYellowGreenState("J")[12]
+            seen.append((w.state["x"] + EGO_LENGTH / 2.0, state, w.traci.simulation.getTime()))
+
+        traj = run_episode(world, make_agent(scenario, 0), scenario, 0, observer=observe)
+        runs = world.red_light_runs
+        (line,) = world.route.stop_lines
+    finally:
+        world.close()
+    assert line.s == pytest.approx(192.8, abs=0.01) and runs == 0
+    red = [(front, t) for front, state, t in seen if state in "rRyYu"]
+    assert red and max(front for front, _ in red) <= line.s  # never over the line while red
+    standing = [t for (front, state, t), (front1, _, _) in zip(seen, seen[1:]) if state == "r" and front1 - front < 0.01
+                and line.s - front1 < 1.5]
+    assert len(standing) >= 5  # it stood at the line (at least 1 s)
+    assert seen[-1][0] > 260.0  # turned on the green and drove on past the site
+    m = traj.metrics
+    assert not m["collision"] and not m["conflict"] and m["min_ped_gap"] > 1.0
+    x, v = traj.column("x"), traj.column("speed")
+    assert v[(x + EGO_LENGTH / 2.0 > line.s) & (x < 258.0)].min() < 1.0  # stops short of the pedestrian

@@ -108,3 +108,33 @@ def test_compiled_rollout_equals_the_numpy_reference(scenarios_dir, layout):
     np.testing.assert_array_equal(a.observations, b.observations)
     assert 0.05 < a.observations[..., 0].mean() < 0.95  # some sites seen, some hidden
     assert np.any(a.log_preference < -5000.0)  # some conflicts or occluder contacts
+
+
+def test_compiled_rollout_equals_the_numpy_reference_with_walls(scenarios_dir):
+    """With building walls (Observation.walls) the kernel and the numpy reference still agree bit
+    for bit, and the walls hide sites the occluders alone leave in sight: a wall 1 m behind the
+    kerb along the site's stretch, its end across the site's line of sight from farther back."""
+    compiled = OcclusionModel(load_scenario(scenarios_dir / "occlusion_1c.toml"))
+    reference = OcclusionModel(load_scenario(scenarios_dir / "occlusion_1c.toml", ["planner.compiled=false"]))
+    rng = np.random.default_rng(5)
+    p = compiled.initial_particles(40, rng)
+    p[:, 0] += rng.normal(0.0, 8.0, 40)
+    p[:, 3] += rng.normal(0.0, 1.0, 40)
+    p[:8, 7::3] += rng.normal(0.0, 3.0, (8, compiled.n_sites))
+    plans = np.stack([rng.normal(0.0, 3.0, (32, 20)), rng.normal(0.0, 1.0, (32, 20))], axis=-1)
+    open_street = compiled.rollout(p, plans, None).observations
+    site = compiled.sites[0]
+    walls = np.array([[site[0] - 30.0, site[1] - 1.0, site[0] - 1.0, site[1] - 1.0],
+                      [site[0] - 1.0, site[1] - 1.0, site[0] - 1.0, site[1] - 6.0],
+                      [site[0] - 1.0, site[1] + 0.5, site[0] - 1.0, site[1] - 0.5]])  # a corner, and a post
+    obs = observation()
+    obs = Observation(**{**obs.__dict__, "walls": walls})
+    for model in (compiled, reference):
+        model.condition(p, obs)
+        assert model.walls.shape == (3, 4)
+    a, b = compiled.rollout(p, plans, None), reference.rollout(p, plans, None)
+    np.testing.assert_array_equal(a.log_preference, b.log_preference)
+    np.testing.assert_array_equal(a.observations, b.observations)
+    seen_open, seen_walled = open_street[..., 0], a.observations[..., 0]
+    assert np.all(seen_walled <= seen_open) and seen_walled.sum() < seen_open.sum()  # walls only hide
+    assert seen_walled.sum() > 0  # not everything

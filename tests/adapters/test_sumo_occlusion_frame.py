@@ -248,3 +248,20 @@ def test_the_bus_stop_turn_with_a_red_on_arrival_stops_at_the_line_then_turns_on
     assert not m["collision"] and not m["conflict"] and m["min_ped_gap"] > 1.0
     x, v = traj.column("x"), traj.column("speed")
     assert v[(x + EGO_LENGTH / 2.0 > line.s) & (x < 258.0)].min() < 1.0  # stops short of the pedestrian
+
+
+def test_the_lights_of_a_route_along_plus_x_are_its_lane_frames_at_sumo_x():
+    """The occlusion world's stop lines (EgoRoute.stop_lines, road x): on grid's row 0 (along +x,
+    the road frame SUMO's shifted) the light of B0 at SUMO x of the ego lane's end, the same light,
+    link and place as the route's lane frame has it; on the bus-stop turn (a lane frame) J's at its s."""
+    grid = load_scenario(TURN, ['world.sumo_config="../sumo_nets/grid/grid.sumocfg"', "world.lane_width=3.2",
+                                'ego.edges=["left0A0", "A0B0", "B0C0", "C0right0"]', "ego.x=20.0", "world.occluders=[]",
+                                'world.pedestrian_sites="from_crossings"'])
+    setup = prepare(grid, "")
+    assert setup.route.frame.route is None
+    framed = build_route(read_net(setup.files.net, internal=True), list(setup.route.edges))
+    assert [(line.tls, line.link) for line in setup.route.stop_lines] == [(line.tls, line.link) for line in framed.stop_lines] == [("B0", 10)]
+    x, _, _ = framed.frame.to_world(framed.stop_lines[0].s, 0.0)
+    assert setup.route.stop_lines[0].s == pytest.approx(float(x), abs=1e-9)
+    (line,) = prepare(load_scenario(TURN), "").route.stop_lines
+    assert (line.tls, line.link) == ("J", 12) and line.s == pytest.approx(192.8, abs=0.01)

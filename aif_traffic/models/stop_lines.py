@@ -14,7 +14,8 @@ def must_stop(room: float, speed: float, state: float, brake: float) -> bool:
     """Whether a stop line ``room`` [m] ahead of the ego's front whose light shows ``state`` (1
     red, 0.5 amber, 0 green) stops the ego at ``speed`` [m/s] under the braking bound ``brake``
     [m/s^2, > 0]: red while v² / brake <= 2 room, amber while v² / (brake / 2) <= 2 room."""
-    return not (state < 0.5 or room <= 0.0 or max(speed, 0.0) ** 2 / (brake if state >= 1.0 else 0.5 * brake) > 2.0 * room)
+    bound = brake if state >= 1.0 else 0.5 * brake
+    return not (state < 0.5 or room <= 0.0 or max(speed, 0.0) ** 2 / bound > 2.0 * room)
 
 
 __all__ = ["must_stop"]

@@ -260,7 +260,8 @@ def test_the_lights_of_a_route_along_plus_x_are_its_lane_frames_at_sumo_x():
     setup = prepare(grid, "")
     assert setup.route.frame.route is None
     framed = build_route(read_net(setup.files.net, internal=True), list(setup.route.edges))
-    assert [(line.tls, line.link) for line in setup.route.stop_lines] == [(line.tls, line.link) for line in framed.stop_lines] == [("B0", 10)]
+    links = lambda lines: [(line.tls, line.link) for line in lines]  # noqa: E731
+    assert links(setup.route.stop_lines) == links(framed.stop_lines) == [("B0", 10)]
     x, _, _ = framed.frame.to_world(framed.stop_lines[0].s, 0.0)
     assert setup.route.stop_lines[0].s == pytest.approx(float(x), abs=1e-9)
     (line,) = prepare(load_scenario(TURN), "").route.stop_lines

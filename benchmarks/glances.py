@@ -1,10 +1,11 @@
 """Scenario 2 glance statistics and the 2a/2b comparisons, the time-sharing defaults and the paper profile.
 
-    python benchmarks/glances.py --seeds 10 --workers 2 [--first 10]
+    python benchmarks/glances.py --seeds 10 --workers 2 [--first 10] [--kde]
 
 Prints per condition the means over seeds of speed, SDLP, eyes-off-road share, the pooled
 completed-glance medians / 85th percentiles, and per claim Welch's two-sided t-test and Cohen's d
-over seeds (aif_traffic.stats).  30 s runs on highway-env.
+over seeds (aif_traffic.stats).  30 s runs on highway-env.  ``--kde`` adds the paper profile with
+the paper's estimator (``planner.epistemic = "kde"``, about 8 times slower per decision).
 """
 
 from __future__ import annotations
@@ -31,9 +32,13 @@ CLAIMS = (("2a SDLP up", "baseline", "vts", "sdlp", 1), ("2a speed down", "basel
           ("2b off-road glance down", "vts", "narrow", "median_offroad_glance", -1))
 
 
+KDE = {"paper-kde/baseline": "timesharing_baseline", "paper-kde/vts": "timesharing_vts",
+       "paper-kde/narrow": "timesharing_narrow"}
+
+
 def _run(job):
     key, name, seed = job
-    traj = run_scenario(load_scenario(name), seed=seed)
+    traj = run_scenario(load_scenario(name, ["planner.epistemic=kde"] if key.startswith("paper-kde/") else []), seed=seed)
     on, off = glance_durations(np.asarray(traj.column("gaze")), 0.2)
     return key, seed, traj.metrics, on, off
 
@@ -43,8 +48,10 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--first", type=int, default=0, help="the first seed (seeds first .. first + seeds - 1)")
+    ap.add_argument("--kde", action="store_true", help="also the paper profile with the paper's KDE estimator")
     args = ap.parse_args()
-    jobs = [(k, n, s) for k, n in CONDITIONS.items() for s in range(args.first, args.first + args.seeds)]
+    conditions = {**CONDITIONS, **(KDE if args.kde else {})}
+    jobs = [(k, n, s) for k, n in conditions.items() for s in range(args.first, args.first + args.seeds)]
     res: dict = {}
     with ProcessPoolExecutor(args.workers) as pool:
         for key, seed, m, on, off in pool.map(_run, jobs):
@@ -62,7 +69,7 @@ def main() -> None:
               f"{f('lane_exits'):.1f} |")
     print("\n| profile | claim | a | b | b - a | Welch p | Cohen d | holds |")
     print("|---|---|---|---|---|---|---|---|")
-    for profile in ("default", "paper"):
+    for profile in ("default", "paper") + (("paper-kde",) if args.kde else ()):
         for claim, a, b, metric, sign in CLAIMS:
             c = compare([m[metric] for m in res[f"{profile}/{a}"]["m"]], [m[metric] for m in res[f"{profile}/{b}"]["m"]])
             holds = "yes" if sign * c.difference > 0 and c.p < 0.05 else ("direction only" if sign * c.difference > 0

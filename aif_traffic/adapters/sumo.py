@@ -37,7 +37,7 @@ a type of that id: then theirs is used as it is.
 
 Run: a :class:`~aif_traffic.adapters.sumo_options.SumoRun` gives a world its run's folder (the
 files of ``world.sumo_options`` and of ``--fcd`` are written there, beside the CSV), SUMO's message
-log (:mod:`aif_traffic.adapters.sumo_messages`: SUMO's warnings in Python's log) and its
+log (:mod:`aif_traffic.adapters.sumo_messages`: SUMO's warnings in Python's log, as they happen under libsumo) and its
 connection: libsumo in this process, or traci to a ``sumo`` or ``sumo-gui`` process (``--gui``);
 the world is the same either way.
 """
@@ -57,7 +57,7 @@ import numpy as np
 from aif_traffic import geometry
 from aif_traffic.adapters.sumo_buildings import building_walls, road_walls
 from aif_traffic.adapters.sumo_lights import light_states, runs_red
-from aif_traffic.adapters.sumo_messages import SumoMessages
+from aif_traffic.adapters.sumo_messages import SumoMessages, capturing
 from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
@@ -221,7 +221,7 @@ class SumoWorld(ABC):
             import traci
         else:
             import libsumo as traci
-        self._messages = SumoMessages(self.run.folder, self.run.stem)
+        self._messages = SumoMessages(self.run.folder, self.run.stem, live=self.run.connection != "traci")
         binary = sumo_binary(self.run.binary) if self.run.connection == "traci" else "sumo"
         gui = ["--start", "true", "--quit-on-end", "true"] if self.run.gui else []
         cmd = [binary, "-c", str(self.config), "--step-length", str(DT), "--collision.action", "warn",
@@ -231,7 +231,9 @@ class SumoWorld(ABC):
             if self.run.connection == "traci":
                 _start_process(traci, cmd)
             else:
-                traci.start(cmd)
+                with self._messages.capture():  # the warnings of loading the configuration
+                    traci.start(cmd)
+                traci = capturing(traci, self._messages)
         except Exception as err:  # noqa: BLE001 - libsumo raises TraCIException or FatalTraCIError
             self._messages.close()
             what = "sumo-gui to start and connect" if self.run.gui else "a configuration SUMO can load"

@@ -1,24 +1,39 @@
-"""SUMO's warnings in Python's log.
+"""SUMO's warnings in Python's log, as they happen.
 
-SUMO starts with ``--no-warnings true --error-log FILE``: its console copy of a warning is off
-(the CLI's output stays the CLI's), and every warning and error goes to FILE, a temporary file in
-the run's folder (the system's temporary folder for a run without one).  SUMO buffers FILE and
-writes it out when the simulation closes, so :meth:`SumoMessages.close` reads it then and logs
-each warning as a ``logging`` WARNING of this module's logger (``aif_traffic.adapters.sumo_messages``),
-``SUMO: <SUMO's text>`` with SUMO's continuation lines joined, and deletes the file.  SUMO's
-errors are logged at DEBUG only: an error that stops SUMO also reaches the caller as the
-exception of the call that failed.
+Two ways, by connection:
+
+``live`` (libsumo: SUMO in this process, the default)  SUMO writes its warnings to the process's
+    standard error (file descriptor 2) and buffers nothing there.  :meth:`SumoMessages.capture`
+    points descriptor 2 at a temporary file for the length of one call into SUMO (loading, a
+    simulation step, closing: the calls that warn) and, as soon as the call returns, gives
+    descriptor 2 back and logs what SUMO wrote; Python's own standard error (the CLI's log and
+    progress lines) is untouched between calls.  :func:`capturing` wraps the libsumo module so
+    that every call of a world that changes the simulation (a step, adding, moving or removing a
+    road user, closing; not the getters) is such a call.
+``file`` (traci: SUMO in its own process, ``--gui`` and ``SumoRun(traci=True)``)  SUMO starts with
+    ``--no-warnings true --error-log FILE``: its console copy of a warning is off and every warning
+    and error goes to FILE, a temporary file in the run's folder (the system's temporary folder for
+    a run without one).  SUMO buffers FILE and writes it out when the simulation closes, so
+    :meth:`SumoMessages.close` reads it then and deletes the file.
+
+Either way each warning is a ``logging`` WARNING of this module's logger
+(``aif_traffic.adapters.sumo_messages``), ``SUMO: <SUMO's text>`` with SUMO's continuation lines
+joined.  SUMO's errors are logged at DEBUG only: an error that stops SUMO also reaches the caller
+as the exception of the call that failed.
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+import sys
 import tempfile
 from pathlib import Path
 
 log = logging.getLogger(__name__)
 WARNING, ERROR = "Warning: ", "Error: "
+STDERR = 2  # the file descriptor SUMO writes its warnings to when it runs in this process
 
 
 def parse_messages(text: str) -> list[tuple[int, str]]:
@@ -39,10 +54,18 @@ def parse_messages(text: str) -> list[tuple[int, str]]:
 
 
 class SumoMessages:
-    """The error log of one SUMO simulation: a file made at construction (``folder``: the run's
-    folder, None for the system's temporary folder; ``stem``: the start of its name)."""
+    """SUMO's messages of one simulation.  ``folder``: the run's folder, None for the system's
+    temporary folder; ``stem``: the start of the error log's name; ``live``: SUMO runs in this
+    process and writes to its standard error (:meth:`capture`), else to an error log read at
+    :meth:`close`."""
 
-    def __init__(self, folder: Path | None, stem: str):
+    def __init__(self, folder: Path | None, stem: str, live: bool = False):
+        self.live = live
+        self.warnings = 0  # logged so far
+        if live:
+            self._sink = tempfile.TemporaryFile()  # no name: nothing left behind in any folder
+            self.path = None
+            return
         if folder is not None:
             folder.mkdir(parents=True, exist_ok=True)
         fd, name = tempfile.mkstemp(prefix=f".{stem}.sumo-messages.", suffix=".log", dir=folder)
@@ -50,22 +73,106 @@ class SumoMessages:
         self.path = Path(name)
 
     def arguments(self) -> list[str]:
-        """SUMO's options that send its warnings to this log, and not to the console."""
-        return ["--no-warnings", "true", "--error-log", str(self.path)]
+        """SUMO's options for this way: none live (SUMO's default, warnings to standard error);
+        else its warnings to the error log, and not to the console."""
+        return [] if self.live else ["--no-warnings", "true", "--error-log", str(self.path)]
+
+    @contextlib.contextmanager
+    def capture(self):
+        """Around one call into SUMO (live): its standard error goes to this log's sink, and what
+        it wrote is logged when the call returns.  A no-op for the error-log way."""
+        if not self.live:
+            yield
+            return
+        sys.stderr.flush()  # what Python had written stays Python's
+        saved = os.dup(STDERR)
+        os.dup2(self._sink.fileno(), STDERR)
+        try:
+            yield
+        finally:
+            os.dup2(saved, STDERR)
+            os.close(saved)
+            self._drain()
+
+    def _drain(self) -> None:
+        """Log what the sink holds, and empty it."""
+        fd = self._sink.fileno()
+        size = os.fstat(fd).st_size
+        if not size:
+            return
+        os.lseek(fd, 0, os.SEEK_SET)
+        text = os.read(fd, size).decode(errors="replace")
+        os.ftruncate(fd, 0)
+        os.lseek(fd, 0, os.SEEK_SET)
+        self._log(text)
+
+    def _log(self, text: str) -> None:
+        for level, message in parse_messages(text):
+            log.log(level, "SUMO: %s", message)
+            self.warnings += level == logging.WARNING
 
     def close(self) -> int:
-        """Log what SUMO wrote (call after the simulation closed) and delete the file; returns the
-        number of warnings logged."""
+        """Log what is left (the error log, after the simulation closed) and delete the sink or
+        file; returns the number of warnings logged over the simulation."""
+        if self.live:
+            self._drain()
+            self._sink.close()
+            return self.warnings
         try:
             text = self.path.read_text(errors="replace")
         except FileNotFoundError:
-            return 0
+            return self.warnings
         finally:
             self.path.unlink(missing_ok=True)
-        messages = parse_messages(text)
-        for level, message in messages:
-            log.log(level, "SUMO: %s", message)
-        return sum(level == logging.WARNING for level, _ in messages)
+        self._log(text)
+        return self.warnings
 
 
-__all__ = ["SumoMessages", "parse_messages"]
+class _CapturedDomain:
+    """A libsumo domain (``vehicle``, ``simulation``, ...) whose calls that change the simulation
+    run inside :meth:`SumoMessages.capture`: every function but the getters (``get*``), which
+    read and do not warn, and are passed through untouched (a traffic world makes many)."""
+
+    def __init__(self, domain, messages: SumoMessages):
+        self._domain, self._messages = domain, messages
+
+    def __getattr__(self, name):
+        function = getattr(self._domain, name)
+        if not callable(function) or name.startswith("get"):
+            setattr(self, name, function)  # looked up once
+            return function
+        messages = self._messages
+
+        def captured(*args, **kwargs):
+            with messages.capture():
+                return function(*args, **kwargs)
+
+        setattr(self, name, captured)
+        return captured
+
+
+class _CapturedSumo:
+    """The libsumo module with its domains' calls that change the simulation, and ``close``,
+    inside :meth:`SumoMessages.capture`; every other name is the module's own."""
+
+    def __init__(self, module, messages: SumoMessages):
+        self._module, self._messages = module, messages
+
+    def close(self, *args):
+        with self._messages.capture():
+            return self._module.close(*args)
+
+    def __getattr__(self, name):
+        attr = getattr(self._module, name)
+        if isinstance(attr, type) and hasattr(attr, "getIDList"):  # a domain
+            attr = _CapturedDomain(attr, self._messages)
+        setattr(self, name, attr)
+        return attr
+
+
+def capturing(module, messages: SumoMessages):
+    """libsumo (``module``) as a world uses it, its warnings logged as each call makes them."""
+    return _CapturedSumo(module, messages)
+
+
+__all__ = ["SumoMessages", "capturing", "parse_messages"]

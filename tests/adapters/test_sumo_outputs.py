@@ -250,6 +250,29 @@ def test_sumo_warnings_reach_the_log_and_stdout_stays_the_clis(tmp_path, caplog,
     assert not list((tmp_path / "out").rglob("*.log"))  # the message log is read back and removed
 
 
+def test_sumo_warnings_are_logged_as_they_happen_and_python_keeps_its_stderr(tmp_path, caplog, capfd):
+    """Under libsumo a warning is in the log when the call that made it returns (here the load's,
+    right after reset), not only once the simulation closes; what Python writes to stderr between
+    SUMO's calls stays on stderr, and SUMO's console copy never appears."""
+    import sys
+
+    from aif_traffic.records import Action
+
+    config = _config_with_a_warning(tmp_path)
+    world = make_world(load_scenario(PEDESTRIAN, [*SHORT, f'world.sumo_config="{config}"']))
+    with caplog.at_level(logging.WARNING, logger="aif_traffic.adapters"):
+        try:
+            world.reset(0)
+            seen = [r.getMessage() for r in caplog.records if r.name == "aif_traffic.adapters.sumo_messages"]
+            print("python's own line", file=sys.stderr)
+            world.step(Action())
+        finally:
+            world.close()
+    assert any("tau=0.10 in vehicle type 'hasty'" in m for m in seen), seen  # before close
+    _, err = capfd.readouterr()
+    assert "python's own line" in err and "Warning:" not in err
+
+
 def test_sumo_messages_parse_with_their_continuation_lines():
     text = "Warning: Teleporting vehicle 'a'; waited too long\n (wrong lane), lane='e_0'.\nError: gone.\n"
     assert parse_messages(text) == [(logging.WARNING, "Teleporting vehicle 'a'; waited too long (wrong lane), "

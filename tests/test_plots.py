@@ -50,7 +50,9 @@ def test_reproduce_splits_the_demand_sim_by_stretch(tmp_path, scenarios_dir):
     _, comparisons, csv_rows = stretch_comparisons(stretches)
     shorter = next(r for r in csv_rows if r["claim"] == "off-road glances shorter")
     assert shorter["section - outside"] < 0 and shorter["seeds in that direction"] == 2
-    assert len(comparisons) == 5
+    assert len(comparisons) == 6  # on-road median and mean, off-road median and p85, eyes off, speed
+    longer = next(r for r in csv_rows if r["claim"] == "on-road glances longer (mean)")
+    assert longer["section - outside"] < 0  # the section's on-road looks here are one step, outside's two
     out = plots.save_figure(glance_figure(runs, stretches), tmp_path / "fig14.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 

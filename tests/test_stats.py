@@ -22,7 +22,7 @@ def test_welch_test_and_effect_size():
 
 def test_comparison_table_says_which_claims_hold():
     def runs(values, **fixed):
-        return [(s, "", {"sdlp": v, "mean_speed": 10.0 - v, "median_onroad_glance": 0.4,
+        return [(s, "", {"sdlp": v, "mean_speed": 10.0 - v, "median_onroad_glance": 0.4, "mean_onroad_glance": 0.4,
                          "mean_offroad_glance": 1.0, **fixed}) for s, v in enumerate(values)]
     base = np.linspace(0.1, 0.2, 10)
     table = {"baseline": runs(base), "vts": runs(base + 0.5), "narrow": runs(base + 0.5)}

@@ -90,6 +90,8 @@ class Observation:
     stop_lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (K, 2) [s [m] along the route, state: 1 red, 0.5 amber, 0 green] of the stop lines ahead (SUMO: traffic lights; the route's end, always 1)
     approaches: tuple[Approach, ...] = ()  # the lanes that cross or merge into the route, traced upstream (traffic worlds with a route)
     approach_visible: tuple[np.ndarray, ...] = ()  # per approach (n,) bool: its points in line of sight now
+    approach_open: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))  # (A,) per approach: a car on it may come into the route regardless of the ego now (SUMO: not when its link gives way to the ego's -- red for it, or yielding at that junction -- nor once the ego is past it or far from it; empty: all open)
+    walls: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))  # (W, 4) [x0, y0, x1, y1] [m] the walls near the ego that block sight (SUMO: building polygons' edges; the driver knows them as it knows the road)
     lane_ahead: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (L, K+1) [m] each of lanes' rows' centre offset at s_k = s + k * LANE_AHEAD_STEP along the route ahead (SUMO: where the route's centre line moves across lanes along an edge; empty: the lanes run parallel to it)
     road_end: float = float("nan")  # [m] s along the route where the road ends (SUMO: the route's end; beyond it is off the road; NaN: none)
     lanes_end: float = float("nan")  # [m] s along the route where lanes end (SUMO: the junction ahead; NaN: unknown)

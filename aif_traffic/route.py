@@ -18,6 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 MIN_SPACING = 0.05  # [m] consecutive centre-line points closer than this are merged
+CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge (not alongside)
+APPROACH = 80.0  # [m] of each crossing lane traced upstream from the route (a car at 20 m/s covers it in 4 s)
+APPROACH_SAMPLE = 2.0  # [m] between an approach's points
+CURVATURE_WINDOW = 2.5  # [m] each side: a polyline's curvature is its mean turning rate over 5 m
 
 
 @dataclass(frozen=True)
@@ -139,3 +143,46 @@ class Approach:
     heading: np.ndarray
     curvature: np.ndarray
     speed_limit: float
+
+    @classmethod
+    def upstream(cls, path: np.ndarray, speed_limit: float, length: float = APPROACH,
+                 sample: float = APPROACH_SAMPLE) -> "Approach":
+        """The approach along a lane's centre line given as a polyline ``path`` (K, 2) [m] in the
+        road frame, in driving order and ending where it meets the route: points every ``sample``
+        m from that end upstream, ``length`` m (or to the polyline's start); headings of the
+        direction of travel, curvature the mean turning rate over ``CURVATURE_WINDOW`` m each side
+        (:func:`smoothed_curvature`: a polyline's kinks are not curvature)."""
+        pts = densify(path)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) >= MIN_SPACING])
+        pts = pts[keep]
+        if pts.shape[0] < 2:
+            raise ValueError("an approach needs at least two distinct points")
+        back = pts[::-1]  # from the meeting point upstream
+        seg = np.diff(back, axis=0)
+        cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
+        travel = np.unwrap(np.arctan2(-seg[:, 1], -seg[:, 0]))  # the direction of travel on each segment
+        heading = np.concatenate([[travel[0]], 0.5 * (travel[:-1] + travel[1:]), [travel[-1]]])
+        curvature = -smoothed_curvature(cum, heading)  # driving runs towards decreasing distance
+        d = np.arange(0.0, min(length, cum[-1]) + 1e-9, sample)
+        points = np.stack([np.interp(d, cum, back[:, 0]), np.interp(d, cum, back[:, 1])], axis=1)
+        return cls(points=points, distance=d, heading=np.interp(d, cum, heading),
+                   curvature=np.interp(d, cum, curvature), speed_limit=float(speed_limit))
+
+
+def densify(shape, spacing: float = 1.0) -> np.ndarray:
+    """A polyline (K, 2) [m] with points added so that none are more than ``spacing`` apart
+    (its vertices kept)."""
+    pts = np.asarray(shape, dtype=float)
+    out = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        n = max(int(np.ceil(np.linalg.norm(b - a) / spacing)), 1)
+        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.concatenate(out)
+
+
+def smoothed_curvature(s: np.ndarray, heading: np.ndarray, window: float = CURVATURE_WINDOW) -> np.ndarray:
+    """The mean turning rate [1/m] over ``window`` m each side of each s (the window cut at the
+    ends): heading change over distance, so a turn's total is kept and its kinks are not."""
+    lo, hi = np.clip(s - window, s[0], s[-1]), np.clip(s + window, s[0], s[-1])
+    span = np.maximum(hi - lo, 1e-9)
+    return (np.interp(hi, s, heading) - np.interp(lo, s, heading)) / span

@@ -29,12 +29,9 @@ import numpy as np
 from highway_env.road.lane import StraightLane
 
 from aif_traffic.adapters import frames
-from aif_traffic.route import Approach, RouteFrame
+from aif_traffic.route import APPROACH, APPROACH_SAMPLE, CROSSING_ANGLE, Approach, RouteFrame
 
 SAMPLE = 1.0  # [m] between centre-line points
-CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge
-APPROACH = 80.0  # [m] of each crossing lane traced upstream from the route (a car at 20 m/s covers it in 4 s)
-APPROACH_SAMPLE = 2.0  # [m] between an approach's points
 LaneIndex = tuple[str, str, int]
 
 

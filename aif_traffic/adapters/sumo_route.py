@@ -35,11 +35,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from aif_traffic.route import MIN_SPACING, RouteFrame
+from aif_traffic.route import CROSSING_ANGLE, CURVATURE_WINDOW, MIN_SPACING, RouteFrame, densify, smoothed_curvature
 
 SAMPLE = 1.0  # [m] between centre-line points
-CURVATURE_WINDOW = 2.5  # [m] each side: the curvature is the mean turning rate over 5 m
-CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this cross or merge
 ZONE_PAD = 2.5  # [m] a conflict zone is padded by half a car at both ends
 ZONE_REACH = 20.0  # [m] of the route before and after a junction's internal lanes checked for conflicts
 BLEND_START = 0.1  # where the route changes lanes along an edge, its centre line moves over from this share of the edge to 1 - it
@@ -114,7 +112,7 @@ def passenger_connections(a, b) -> list:
     return [c for c in a.getConnections(b) if c.getFromLane().allows(VCLASS) and c.getToLane().allows(VCLASS)]
 
 
-def _choose_connections(edges: list) -> list:
+def choose_connections(edges: list) -> list:
     """One connection per pair of consecutive edges, fewest lane changes along the route (see the
     module docstring); ties to the rightmost lanes."""
     options = [passenger_connections(a, b) for a, b in zip(edges, edges[1:])]
@@ -150,17 +148,6 @@ def _via_lanes(net, connection) -> list:
     return lanes
 
 
-def densify(shape, spacing: float = SAMPLE) -> np.ndarray:
-    """A polyline (K, 2) [m] with points added so that none are more than ``spacing`` apart
-    (its vertices kept)."""
-    pts = np.asarray(shape, dtype=float)
-    out = [pts[:1]]
-    for a, b in zip(pts[:-1], pts[1:]):
-        n = max(int(np.ceil(np.linalg.norm(b - a) / spacing)), 1)
-        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    return np.concatenate(out)
-
-
 def _blend(start_shape, end_shape) -> np.ndarray:
     """A centre line moving from one lane to a parallel one between ``BLEND_START`` and 1 -
     ``BLEND_START`` of their length (gently: the lanes cross the frame at a small slope there):
@@ -184,14 +171,6 @@ def _along(pts: np.ndarray, d: np.ndarray) -> np.ndarray:
     return np.stack([np.interp(d, cum, pts[:, 0]), np.interp(d, cum, pts[:, 1])], axis=1)
 
 
-def smoothed_curvature(s: np.ndarray, heading: np.ndarray, window: float = CURVATURE_WINDOW) -> np.ndarray:
-    """The mean turning rate [1/m] over ``window`` m each side of each s (the window cut at the
-    ends): heading change over distance, so a turn's total is kept and its kinks are not."""
-    lo, hi = np.clip(s - window, s[0], s[-1]), np.clip(s + window, s[0], s[-1])
-    span = np.maximum(hi - lo, 1e-9)
-    return (np.interp(hi, s, heading) - np.interp(lo, s, heading)) / span
-
-
 def _pieces_and_points(net, edges: list, connections: list) -> tuple[list, list]:
     """The route's lanes as (sumolib lane, leave lane or None, is_internal) and each one's points."""
     parts = []  # (lane, to_lane, internal)
@@ -212,7 +191,7 @@ def build_route(net, edge_ids: list[str]) -> SumoRoute:
     """The lane frame of a route given as edge ids of ``net`` (a sumolib net read with its internal
     lanes), which must connect for passenger cars (checked by the caller)."""
     edges = [net.getEdge(e) for e in edge_ids]
-    connections = _choose_connections(edges)
+    connections = choose_connections(edges)
     parts, points = _pieces_and_points(net, edges, connections)
     kept, bounds = [], []
     for pts in points:  # join the lanes, dropping points closer than the frame merges (so s is exact)
@@ -440,5 +419,5 @@ def lane_turn_left(net, lane_id: str, position: float, cache: dict) -> float:
     return 0.0 if s is None else float(abs(heading[-1] - np.interp(position * scale, s, heading)))
 
 
-__all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
+__all__ = ["CROSSING_ANGLE", "CURVATURE_WINDOW", "Piece", "StopLine", "SumoRoute", "build_route", "choose_connections", "conflict_zones", "densify", "lane_curvature",
            "lane_ahead", "lane_on", "lane_turn_left", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

@@ -23,6 +23,16 @@ drives at its lane position and how far that lane still turns (``RoadUser.turn``
 its state for the route's connection), and so is the route's end, a stop line that is always red:
 the ego stops at its destination rather than drive off the net.
 
+The approaches to the route (:mod:`aif_traffic.adapters.sumo_approaches`: the other connections'
+lanes that cross or merge into it at its junctions, traced upstream) are seen as on highway-env
+(``Observation.approach_visible``: every body and building wall occluding) and reported open or
+closed each step from SUMO's right of way (``Observation.approach_open``: closed where the
+approach's link gives way to the ego's -- its light is red, or the junction's logic makes it yield
+-- where the ego is past the junction or more than ``sumo_approaches.REACH`` m before it, and
+where the ego's own light there is red while it is before its stop line); the
+walls of the buildings within ``SENSOR_RANGE`` are in ``Observation.walls``, for the driver's own
+predictions of what it will see.
+
 Contact is :class:`~aif_traffic.adapters.sumo.SumoWorld`'s: SUMO's collision report of the ego or
 our box check at 3 frames per step against every SUMO body near it; the first latches
 ``collision``, ``contact_speed`` and ``collided_with`` (the kind of the other), and the ego stops.
@@ -40,7 +50,9 @@ from typing import Any
 import numpy as np
 
 from aif_traffic import geometry
+from aif_traffic.adapters.approaches import approach_visibility
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
+from aif_traffic.adapters.sumo_approaches import REACH, ApproachLink, open_approaches, route_approaches
 from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
@@ -48,7 +60,7 @@ from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, 
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_car_mass
 from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
-from aif_traffic.route import FramePose
+from aif_traffic.route import APPROACH, Approach, FramePose
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario, ScenarioError
 from aif_traffic.sumo_config import SumoFiles, check_inputs_only, read_files, vtype_ids
 
@@ -71,7 +83,8 @@ class TrafficSetup:
     frame [m]; start_speed [m/s]; key: the scenario key the route came from; types: the vehicle
     types the files define; warnings: one line each; walls: (W, 4) the edges of the additional
     files' building polygons [x0, y0, x1, y1] [m] (:mod:`aif_traffic.adapters.sumo_buildings`);
-    options: the scenario's checked ``world.sumo_options``."""
+    options: the scenario's checked ``world.sumo_options``; approaches, links: the approaches to the
+    route and their junction links (:func:`sumo_approaches.route_approaches`)."""
 
     files: SumoFiles
     net: Any
@@ -84,6 +97,8 @@ class TrafficSetup:
     warnings: tuple[str, ...] = ()
     walls: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
     options: tuple[ParsedOption, ...] = ()  # world.sumo_options, checked
+    approaches: tuple[Approach, ...] = ()
+    links: tuple[ApproachLink, ...] = ()
 
 
 def _start(scenario: Scenario, net, route: SumoRoute, key: str) -> tuple[float, float, str]:
@@ -120,8 +135,10 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     route = build_route(net, ids)
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
+    approaches, links = route_approaches(net, route)
     return TrafficSetup(files, net, route, key, start_s, start_r, speed, frozenset(vtype_ids(files)),
-                        (warning,) if warning else (), walls=building_walls(files), options=parse_options(scenario))
+                        (warning,) if warning else (), walls=building_walls(files), options=parse_options(scenario),
+                        approaches=approaches, links=links)
 
 
 class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
@@ -335,6 +352,47 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     def _off_road(r: float, lanes: np.ndarray, half: float) -> bool:
         return bool(lanes.shape[0] == 0 or r > lanes[:, 0].max() + half or r < lanes[:, 0].min() - half)
 
+    def approach_sight(self, walls: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+        """Which points of each approach to the route are in sight from the ego's centre
+        (:func:`adapters.approaches.approach_visibility`): every SUMO body near the ego and every
+        building wall occluding.  Only the approaches that meet the route between the ego's rear
+        and ``REACH`` + ``APPROACH`` m ahead are looked at (the driver's memory of them builds up
+        before they come into play; the others are reported out of sight and send no car)."""
+        if not self.setup.approaches:
+            return ()
+        x, y, _, _ = self._pose()
+        s = float(self.state[0])
+        ahead = np.array([s - EGO_LENGTH / 2.0 <= ln.meets <= s + REACH + APPROACH for ln in self.setup.links])
+        boxes = np.concatenate([u.box for u in self._users]) if self._users else np.zeros((0, 5))
+        walls = self.walls_near() if walls is None else walls
+        return approach_visibility(np.array([x, y]), self.setup.approaches, boxes, SENSOR_RANGE, walls, only=ahead)
+
+    def approach_open(self) -> np.ndarray:
+        """(A,) bool per approach: open now (:func:`sumo_approaches.open_approaches`), from the link
+        states SUMO reports for the approaches' lanes (``lane.getLinks``, read for the approaches in
+        play only)."""
+        links = self.setup.links
+        if not links:
+            return np.zeros(0, dtype=bool)
+        s = float(self.state[0])
+        states: dict[tuple[str, str], str] = {}
+        near = [ln for ln in links if s - EGO_LENGTH / 2.0 <= ln.meets <= s + REACH]
+        for lane in sorted({ln.lane for ln in near} | {ln.ego_lane for ln in near}):
+            for link in self.traci.lane.getLinks(lane):
+                states[(lane, link[4])] = link[5]
+        return open_approaches(links, states, s, EGO_LENGTH / 2.0)
+
+    def walls_near(self) -> np.ndarray:
+        """(W, 4) the building walls within SENSOR_RANGE of the ego's centre (their nearest point)."""
+        walls = self.setup.walls
+        if not walls.shape[0]:
+            return walls
+        x, y, _, _ = self._pose()
+        a, d = walls[:, :2], walls[:, 2:] - walls[:, :2]
+        t = np.clip(((x - a[:, 0]) * d[:, 0] + (y - a[:, 1]) * d[:, 1]) / np.maximum(np.sum(d * d, axis=1), 1e-12), 0.0, 1.0)
+        near = np.hypot(a[:, 0] + t * d[:, 0] - x, a[:, 1] + t * d[:, 1] - y) <= SENSOR_RANGE
+        return walls[near]
+
     def frame_pose(self) -> FramePose:
         s, vs, r, vr = self.state
         return FramePose(s=float(s), vs=float(vs), as_=float(self.accel[0]), r=float(r), vr=float(vr),
@@ -347,6 +405,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         x, y, _, speed = self._pose()
         heading, vx, vy, ax, ay = self._kinematics()
         lines = np.array(self._stop_lines(float(self.state[0])), dtype=float).reshape(-1, 2)
+        walls = self.walls_near()
         return Observation(
             t=self.t, x=x, y=y, heading=heading, speed=speed, vx=vx, vy=vy, ax=ax, ay=ay,
             lane_exit=self._off_road(float(self.state[2]), lanes, self._half_width(width)), road_users=users,
@@ -354,7 +413,8 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             frame_pose=self.frame_pose(), conflict_zones=self.route.conflict_zones, stop_lines=lines,
             lane_ahead=lane_ahead(self.net, self.route, float(self.state[0]), LANE_AHEAD_STEP, LANE_AHEAD_SAMPLES),
             lanes_end=lanes_end(self.route, float(self.state[0])), road_end=float(self.route.end),
-            route_lane=route_lane(self.net, self.route, float(self.state[0])))
+            route_lane=route_lane(self.net, self.route, float(self.state[0])), approaches=self.setup.approaches,
+            approach_visible=self.approach_sight(walls), approach_open=self.approach_open(), walls=walls)
 
     def lead(self) -> tuple[float, float]:
         """Body gap [m] along the route and speed [m/s] of the nearest vehicle ahead whose body

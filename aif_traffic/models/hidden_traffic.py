@@ -12,7 +12,12 @@ nowhere; at the first step the front is the first point out of sight.  A hidden 
 front, coming towards the route at the approach's speed -- the lane's limit, at most
 sqrt(``CURVE_ACCELERATION`` / |curvature|) in a curve -- unless a road user in sight drives the
 same way on the stretch before it (a hidden car would be behind that one, which comes first), or
-the approach is in sight all along its traced length.
+the approach is in sight all along its traced length, or the world reports the approach closed
+(``Observation.approach_open``: on SUMO its link gives way to the ego's -- its light is red, or the
+junction's right of way makes it yield -- or the ego is past it or far from it).  A closed
+approach's front is kept all the same (so that when its light turns green, the stretch seen empty
+meanwhile is still known empty), but it sends no hidden car: the driver trusts the right of way,
+as SUMO's drivers keep it (they stop at their stop line), rather than hold a car that ignores it.
 """
 
 from __future__ import annotations
@@ -37,11 +42,13 @@ def approach_speed(a: Approach, i: int, default_speed: float) -> float:
 
 
 def update_fronts(previous: np.ndarray | None, approaches: tuple[Approach, ...], visible: tuple[np.ndarray, ...],
-                  seen: np.ndarray, dt: float, default_speed: float) -> tuple[np.ndarray, np.ndarray]:
+                  seen: np.ndarray, dt: float, default_speed: float,
+                  open_: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """One step of the fronts (see the module docstring).
 
     previous: (A,) [m] the last step's fronts, or None at the first step; visible: per approach
-    (n,) bool; seen: (S, 5) boxes of the road users in sight; dt [s].  A point within ``ROOM`` of a
+    (n,) bool; seen: (S, 5) boxes of the road users in sight; dt [s]; open_: (A,) bool, the
+    approaches that may send a hidden car (None: all).  A point within ``ROOM`` of a
     seen body holds no hidden car (it is taken), so the front trails a seen car on the approach.
     Returns the fronts (A,) [m] and the hidden cars (A', 6) [x, y, heading, speed, curvature,
     position k] in the road frame: for each of ``POSITIONS`` hypotheses k, the first point out of
@@ -64,6 +71,8 @@ def update_fronts(previous: np.ndarray | None, approaches: tuple[Approach, ...],
             fronts[j] = float(a.distance[-1])
             continue
         fronts[j] = float(a.distance[out_of_sight[0]])
+        if open_ is not None and not open_[j]:  # it gives way to the ego (or is out of play): no hidden car
+            continue
         for k in range(POSITIONS):  # hypothesis k: the hidden car k gaps of SPACING_TIME beyond the front
             beyond = out_of_sight[a.distance[out_of_sight] >= fronts[j] + k * limit * SPACING_TIME - 1e-9]
             if not beyond.size:

@@ -188,6 +188,7 @@ class TrafficModel:
         self.compiled = use_compiled(pl.compiled)
         self.null = pl.kde_null
         self.fronts: np.ndarray | None = None  # (A,) [m] per approach to the route, known empty below (hidden_traffic)
+        self.walls = np.zeros((0, 4))  # (W, 4) the walls near the ego that block sight (Observation.walls), this step's
 
     @property
     def state_dim(self) -> int:
@@ -356,12 +357,14 @@ class TrafficModel:
         at the first observation of a route with approaches the particles holding a hidden car are
         dealt round the ``POSITIONS`` (HIDDEN = 1 + k, in particle order), and those with HIDDEN = 1
         + k hold it at position k.  Written into free slots with ids -(200 + j) for this step only."""
+        self.walls = obs.walls
         if not obs.approaches or len(obs.approach_visible) != len(obs.approaches):
             self.fronts = None
             return
         seen = np.array([[u.x, u.y, u.length, u.width, u.heading] for u in obs.road_users], dtype=float).reshape(-1, 5)
         limit = obs.speed_limit if np.isfinite(obs.speed_limit) else self.preferences.speed.mean
-        self.fronts, cars = update_fronts(self.fronts, obs.approaches, obs.approach_visible, seen, self.dt, limit)
+        open_ = obs.approach_open if obs.approach_open.shape[0] == len(obs.approaches) else None
+        self.fronts, cars = update_fronts(self.fronts, obs.approaches, obs.approach_visible, seen, self.dt, limit, open_)
         held = np.flatnonzero(particles[:, HIDDEN] > 0.5)
         if held.size and np.all(particles[held, HIDDEN] == 1.0):  # not yet dealt round the positions
             particles[held, HIDDEN] = 1.0 + np.arange(held.size) % POSITIONS
@@ -478,10 +481,18 @@ class TrafficModel:
         """What the ego sees of the hidden cars from road-frame positions x, y (M, P) after step t:
         (M, P, 3J), per hidden car [in sight, its x, y when a particle holding it sees it, else the
         null placeholder] -- as :meth:`site_observation` for the sites.  In sight: the line from the
-        ego's centre to where the car would be misses the seen road users' bodies at that step."""
+        ego's centre to where the car would be misses the seen road users' bodies at that step and the
+        walls the driver knows (``Observation.walls``: buildings)."""
         targets, holds, boxes = sight
         eye = np.stack([x, y], axis=-1)[..., None, :]  # (M, P, 1, 2)
         visible = geometry.line_of_sight(eye, targets[None, None, :, t], boxes[t])  # (M, P, J)
+        if self.walls.shape[0]:  # the walls within the box round the eyes and the targets (the others cross no sight line)
+            px, py = np.concatenate([np.ravel(x), targets[:, t, 0]]), np.concatenate([np.ravel(y), targets[:, t, 1]])
+            w = self.walls
+            near = ((np.maximum(w[:, 0], w[:, 2]) >= px.min()) & (np.minimum(w[:, 0], w[:, 2]) <= px.max())
+                    & (np.maximum(w[:, 1], w[:, 3]) >= py.min()) & (np.minimum(w[:, 1], w[:, 3]) <= py.max()))
+            if near.any():
+                visible &= ~geometry.segments_cross_walls(eye, targets[None, None, :, t], w[near])
         seen = visible & holds[None]
         per = np.stack([visible.astype(float), np.where(seen, targets[None, None, :, t, 0], self.null),
                         np.where(seen, targets[None, None, :, t, 1], self.null)], axis=-1)  # (M, P, J, 3)

@@ -42,7 +42,7 @@ def _corner(folder: Path, kind: str, buildings: bool):
     """A cross junction of a minor road (south-north) and a priority road (west-east), of
     netconvert junction type ``kind`` (priority, or traffic_light with a program that is always
     green for the minor road and red for the priority road), optionally with the corner blocks;
-    the ego drives north from 63 m before its stop line at 10 m/s."""
+    the ego drives north from 43 m before its stop line at 10 m/s."""
     folder.mkdir(parents=True)
     (folder / "x.nod.xml").write_text(NODES.format(kind=kind))
     (folder / "x.edg.xml").write_text(EDGES)
@@ -66,9 +66,9 @@ def _corner(folder: Path, kind: str, buildings: bool):
         adds.append("tls.add.xml")
     add = f'<additional-files value="{",".join(adds)}"/>' if adds else ""
     (folder / "x.sumocfg").write_text(f'<configuration><input><net-file value="x.net.xml"/>{add}</input></configuration>')
-    scenario = scenario_from_dict({"name": "corner", "model": "traffic", "duration": 8.0,
+    scenario = scenario_from_dict({"name": "corner", "model": "traffic", "duration": 6.0,
                                    "world": {"backend": "sumo", "sumo_config": "x.sumocfg", "sumo_warmup": 0.0},
-                                   "ego": {"edges": ["SC", "CN"], "depart_pos": 80.0, "depart_speed": 10.0}},
+                                   "ego": {"edges": ["SC", "CN"], "depart_pos": 100.0, "depart_speed": 10.0}},
                                   source=str(folder / "s.toml"))
     return scenario
 

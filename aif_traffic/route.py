@@ -157,16 +157,16 @@ class Approach:
         pts = pts[keep]
         if pts.shape[0] < 2:
             raise ValueError("an approach needs at least two distinct points")
-        back = pts[::-1]  # from the meeting point upstream
-        seg = np.diff(back, axis=0)
-        cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
-        travel = np.unwrap(np.arctan2(-seg[:, 1], -seg[:, 0]))  # the direction of travel on each segment
+        seg = np.diff(pts, axis=0)  # in driving order
+        along = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])  # [m] from the polyline's start
+        travel = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
         heading = np.concatenate([[travel[0]], 0.5 * (travel[:-1] + travel[1:]), [travel[-1]]])
-        curvature = -smoothed_curvature(cum, heading)  # driving runs towards decreasing distance
-        d = np.arange(0.0, min(length, cum[-1]) + 1e-9, sample)
-        points = np.stack([np.interp(d, cum, back[:, 0]), np.interp(d, cum, back[:, 1])], axis=1)
-        return cls(points=points, distance=d, heading=np.interp(d, cum, heading),
-                   curvature=np.interp(d, cum, curvature), speed_limit=float(speed_limit))
+        curvature = smoothed_curvature(along, heading)
+        d = np.arange(0.0, min(length, along[-1]) + 1e-9, sample)
+        at = along[-1] - d  # where, from the start, each point lies
+        points = np.stack([np.interp(at, along, pts[:, 0]), np.interp(at, along, pts[:, 1])], axis=1)
+        return cls(points=points, distance=d, heading=np.interp(at, along, heading),
+                   curvature=np.interp(at, along, curvature), speed_limit=float(speed_limit))
 
 
 def densify(shape, spacing: float = 1.0) -> np.ndarray:

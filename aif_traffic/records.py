@@ -34,7 +34,9 @@ class RoadUser:
     lane it drives, at its position [1/m] (+ left; 0 on a straight lane or off any lane) -- what the
     driver sees of the road bending under it; turn: how far [rad] that lane still turns ahead of it
     (to the lane's end; inf: not known, the bend goes on), so that a prediction along the bend
-    turns no further than the lane does.
+    turns no further than the lane does; bend_at: how far [m] it goes straight on before that bend
+    begins (0: it is in it) -- a car on a straight lane signalling its turn at the junction ahead
+    has the turn's curvature and angle there, ``bend_at`` m ahead.
     """
 
     id: int
@@ -49,6 +51,7 @@ class RoadUser:
     width: float
     curvature: float = 0.0
     turn: float = float("inf")
+    bend_at: float = 0.0
 
 
 @dataclass(frozen=True)

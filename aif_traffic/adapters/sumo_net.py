@@ -35,7 +35,7 @@ import numpy as np
 
 from aif_traffic.adapters.sumo_sites import SiteWalk, crossing_sites, site_walk
 from aif_traffic.adapters.sumo_options import ParsedOption, parse_options
-from aif_traffic.adapters.sumo_route import build_route, passenger_connections, passenger_lanes
+from aif_traffic.adapters.sumo_route import LANE_CHANGE, build_route, passenger_connections, passenger_lanes
 from aif_traffic.route import RouteFrame
 from aif_traffic.resources import DATA
 from aif_traffic.scenario import EGO_LENGTH, PedestrianSite, Scenario, ScenarioError, check_scenario
@@ -121,7 +121,11 @@ class EgoRoute:
     centre [m] (along x; 0 in a route frame); x_range: road x of the ego lane's start on the first
     edge and end on the last [m]; start_x: the ego's centre at the start, road frame [m];
     start_speed [m/s]; frame: the road frame (:class:`RoadFrame`); lanes: the lanes the ego drives,
-    in order (each edge's ego lane; in a route frame its junctions' internal lanes too).
+    in order (each edge's ego lane; in a route frame its junctions' internal lanes too);
+    lane_changes: [x_from, x_to] [m] of each stretch of a route frame along which its centre line
+    moves from one lane to the next (``sumo_route.LANE_CHANGE`` m about an edge's middle) -- the
+    lane changes of a driver without lanes, who keeps to the frame's centre line: outside them it
+    is on a lane's centre line.
     """
 
     edges: tuple[str, ...]
@@ -133,6 +137,7 @@ class EgoRoute:
     start_speed: float
     frame: RoadFrame = RoadFrame()
     lanes: tuple[str, ...] = ()
+    lane_changes: tuple[tuple[float, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -285,7 +290,7 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
     passenger cars, the first lane of the frame is world.lane_width wide, and the ego starts on it."""
     check_passenger_route(edges, where)
     framed = read_net(files.net, internal=True)
-    route = build_route(framed, ids)
+    route = build_route(framed, ids, LANE_CHANGE)  # its driver has no lanes: it changes lanes where the frame does
     first = route.pieces[0]
     width = float(framed.getLane(first.lane).getWidth())
     if abs(width - scenario.world.lane_width) > 1e-6:
@@ -305,7 +310,9 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
         start_x = first.frame_s(ego.depart_pos) - EGO_LENGTH / 2.0
     speed = ego.speed if ego.depart_speed is None else ego.depart_speed
     lanes = tuple(dict.fromkeys(p.lane for p in route.pieces))
-    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes)
+    changes = tuple((float(a), float(b)) for a, b in route.lane_changes)
+    return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes,
+                    changes)
 
 
 def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:

@@ -43,6 +43,7 @@ CROSSING_ANGLE = np.radians(15.0)  # lanes whose headings differ more than this 
 ZONE_PAD = 2.5  # [m] a conflict zone is padded by half a car at both ends
 ZONE_REACH = 20.0  # [m] of the route before and after a junction's internal lanes checked for conflicts
 BLEND_START = 0.1  # where the route changes lanes along an edge, its centre line moves over from this share of the edge to 1 - it
+LANE_CHANGE = 30.0  # [m] the frame of a driver without lanes (occlusion, time sharing) changes lanes over this (3 s at 10 m/s)
 VCLASS = "passenger"  # the ego's vehicle class: the lanes and connections it may use
 
 
@@ -89,6 +90,7 @@ class SumoRoute:
     pieces: tuple[Piece, ...]
     stop_lines: tuple[StopLine, ...] = ()
     conflict_zones: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (Z, 2) [s_in, s_out] [m]
+    lane_changes: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (C, 2) [s_from, s_to] [m]: the blends
 
     @property
     def end(self) -> float:
@@ -161,15 +163,27 @@ def densify(shape, spacing: float = SAMPLE) -> np.ndarray:
     return np.concatenate(out)
 
 
-def _blend(start_shape, end_shape) -> np.ndarray:
+def _blend_window(length: float, change: float | None) -> tuple[float, float]:
+    """The shares (u0, u1) of a lane's ``length`` [m] between which the route's centre line moves
+    over to the next lane: ``BLEND_START`` to 1 - ``BLEND_START`` (``change`` None), or ``change``
+    m about the lane's middle (at most that same share)."""
+    if change is None:
+        return BLEND_START, 1.0 - BLEND_START
+    half = 0.5 * min(change / max(length, 1e-9), 1.0 - 2.0 * BLEND_START)
+    return 0.5 - half, 0.5 + half
+
+
+def _blend(start_shape, end_shape, change: float | None = None) -> np.ndarray:
     """A centre line moving from one lane to a parallel one between ``BLEND_START`` and 1 -
-    ``BLEND_START`` of their length (gently: the lanes cross the frame at a small slope there):
-    both sampled at the same fractions of their length, weighted by a smoothstep."""
+    ``BLEND_START`` of their length (gently: the lanes cross the frame at a small slope there), or
+    over ``change`` m about their middle (:func:`_blend_window`): both sampled at the same
+    fractions of their length, weighted by a smoothstep."""
     a, b = densify(start_shape), densify(end_shape)
     n = max(a.shape[0], b.shape[0])
     u = np.linspace(0.0, 1.0, n)
     resample = lambda p: _along(p, u * _length(p))  # noqa: E731
-    w = np.clip((u - BLEND_START) / (1.0 - 2.0 * BLEND_START), 0.0, 1.0)
+    u0, u1 = _blend_window(_length(a), change)
+    w = np.clip((u - u0) / (u1 - u0), 0.0, 1.0)
     w = w * w * (3.0 - 2.0 * w)
     return (1.0 - w)[:, None] * resample(a) + w[:, None] * resample(b)
 
@@ -192,7 +206,7 @@ def smoothed_curvature(s: np.ndarray, heading: np.ndarray, window: float = CURVA
     return (np.interp(hi, s, heading) - np.interp(lo, s, heading)) / span
 
 
-def _pieces_and_points(net, edges: list, connections: list) -> tuple[list, list]:
+def _pieces_and_points(net, edges: list, connections: list, change: float | None = None) -> tuple[list, list]:
     """The route's lanes as (sumolib lane, leave lane or None, is_internal) and each one's points."""
     parts = []  # (lane, to_lane, internal)
     for k, edge in enumerate(edges):
@@ -204,16 +218,21 @@ def _pieces_and_points(net, edges: list, connections: list) -> tuple[list, list]
         parts.append((arrive, leave if leave != arrive else None, False))
         if k < len(connections):
             parts += [(lane, None, True) for lane in _via_lanes(net, connections[k])]
-    points = [densify(lane.getShape()) if to is None else _blend(lane.getShape(), to.getShape()) for lane, to, _ in parts]
+    points = [densify(lane.getShape()) if to is None else _blend(lane.getShape(), to.getShape(), change)
+              for lane, to, _ in parts]
     return parts, points
 
 
-def build_route(net, edge_ids: list[str]) -> SumoRoute:
+def build_route(net, edge_ids: list[str], change: float | None = None) -> SumoRoute:
     """The lane frame of a route given as edge ids of ``net`` (a sumolib net read with its internal
-    lanes), which must connect for passenger cars (checked by the caller)."""
+    lanes), which must connect for passenger cars (checked by the caller).  Where it changes lanes
+    along an edge its centre line moves over between 10 and 90 % of the edge (``change`` None: the
+    traffic model's frame, whose driver changes lanes itself and is told how the lanes cross the
+    frame), or over ``change`` m about the edge's middle (the frame of a driver without lanes, who
+    keeps to the frame's centre line: ``LANE_CHANGE``); ``lane_changes`` holds those windows."""
     edges = [net.getEdge(e) for e in edge_ids]
     connections = _choose_connections(edges)
-    parts, points = _pieces_and_points(net, edges, connections)
+    parts, points = _pieces_and_points(net, edges, connections, change)
     kept, bounds = [], []
     for pts in points:  # join the lanes, dropping points closer than the frame merges (so s is exact)
         first = None
@@ -233,7 +252,13 @@ def build_route(net, edge_ids: list[str]) -> SumoRoute:
     on_edges = [p for p in pieces if not p.internal]  # one per edge, in the route's order
     stops = tuple(StopLine(s=on_edges[k].s1, tls=c.getTLSID(), link=int(c.getTLLinkIndex()))
                   for k, c in enumerate(connections) if c.getTLSID())
-    route = SumoRoute(frame=frame, edges=tuple(edge_ids), pieces=pieces, stop_lines=stops)
+    windows = []
+    for p, (lane, to, _) in zip(pieces, parts):
+        if to is not None:
+            u0, u1 = _blend_window(_length(densify(lane.getShape())), change)
+            windows.append([p.s0 + u0 * (p.s1 - p.s0), p.s0 + u1 * (p.s1 - p.s0)])
+    route = SumoRoute(frame=frame, edges=tuple(edge_ids), pieces=pieces, stop_lines=stops,
+                      lane_changes=np.array(windows, dtype=float).reshape(-1, 2))
     return dataclasses.replace(route, conflict_zones=conflict_zones(net, route, edges))
 
 
@@ -440,5 +465,64 @@ def lane_turn_left(net, lane_id: str, position: float, cache: dict) -> float:
     return 0.0 if s is None else float(abs(heading[-1] - np.interp(position * scale, s, heading)))
 
 
-__all__ = ["Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
-           "lane_ahead", "lane_on", "lane_turn_left", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]
+def lane_bend(net, lane_id: str, cache: dict, position: float = 0.0) -> tuple[float, float]:
+    """(mean curvature [1/m] (+ left), how far it turns [rad]) of a junction's turn from lane
+    position ``position`` [m] of its internal lane ``lane_id`` to the turn's end: that lane and the
+    internal lanes after it (SUMO splits a turn that waits inside the junction in two) -- the mean,
+    as SUMO draws a turn as a few straight segments, at whose straights the local curvature is 0;
+    (0, 0) for a straight or unknown lane."""
+    change = length = 0.0
+    for _ in range(4):  # a turn has one or two internal lanes
+        try:
+            lane = net.getLane(lane_id)
+        except (KeyError, AttributeError, ValueError):
+            break
+        s, _, scale, heading = _lane_profile(net, lane_id, cache)
+        if s is None:
+            length += max(float(lane.getLength()) - position, 0.0)
+        else:
+            at = min(max(position * scale, 0.0), float(s[-1]))
+            change += float(heading[-1] - np.interp(at, s, heading))
+            length += float(s[-1]) - at
+        onward = lane.getOutgoing()
+        lane_id, position = (onward[0].getViaLaneID() if onward else ""), 0.0
+        if not lane_id.startswith(":"):
+            break
+    return (change / length if length > 1e-6 else 0.0), abs(change)
+
+
+def _direction(lane, end: bool) -> float:
+    """[rad] the direction of a sumolib lane's first (or last) shape segment."""
+    pts = np.asarray(lane.getShape(), dtype=float)
+    d = pts[-1] - pts[-2] if end else pts[1] - pts[0]
+    return float(np.arctan2(d[1], d[0]))
+
+
+def link_turn(net, from_lane: str, via: str, to_lane: str, cache: dict) -> tuple[float, float]:
+    """(mean curvature [1/m] (+ left), angle [rad]) of the junction turn from the end of lane
+    ``from_lane`` through internal lane ``via`` (and the ones after it) to the start of
+    ``to_lane``: the angle between the two lanes' directions there (the internal lanes' own
+    shapes start and end a little into the turn), over the internal lanes' length; (0, 0) when a
+    lane is unknown."""
+    try:
+        a, b = net.getLane(from_lane), net.getLane(to_lane)
+    except (KeyError, AttributeError, ValueError):
+        return 0.0, 0.0
+    change = float(np.angle(np.exp(1j * (_direction(b, False) - _direction(a, True)))))
+    length = 0.0
+    lane_id = via
+    for _ in range(4):
+        try:
+            lane = net.getLane(lane_id)
+        except (KeyError, AttributeError, ValueError):
+            break
+        length += float(lane.getLength())
+        onward = lane.getOutgoing()
+        lane_id = onward[0].getViaLaneID() if onward else ""
+        if not lane_id.startswith(":"):
+            break
+    return (change / length if length > 1e-6 else 0.0), abs(change)
+
+
+__all__ = ["LANE_CHANGE", "Piece", "StopLine", "SumoRoute", "build_route", "conflict_zones", "densify", "lane_curvature",
+           "lane_ahead", "lane_bend", "lane_on", "link_turn", "lane_turn_left", "lanes_beside", "lanes_end", "route_lane", "passenger_connections", "passenger_lanes", "smoothed_curvature"]

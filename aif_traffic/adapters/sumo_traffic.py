@@ -19,7 +19,9 @@ included) and persons within ``SENSOR_RANGE`` of the ego's centre whose body has
 centre in line of sight from the ego's centre, every *other* body occluding
 (:func:`geometry.line_of_sight`) and every building polygon of the configuration's additional
 files too (:mod:`aif_traffic.adapters.sumo_buildings`), each with the curvature of the lane it
-drives at its lane position and how far that lane still turns (``RoadUser.turn``: to its end).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
+drives at its lane position and how far that lane still turns (``RoadUser.turn``: to its end) --
+or, for a vehicle on a straight lane, the turn its route takes at the junction ahead and where it
+begins (``RoadUser.bend_at``: what its blinker shows).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
 its state for the route's connection), and so is the route's end, a stop line that is always red:
 the ego stops at its destination rather than drive off the net.
 
@@ -44,7 +46,8 @@ from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
-from aif_traffic.adapters.sumo_route import SumoRoute, build_route, lane_ahead, lane_curvature, lane_turn_left, lanes_beside, lanes_end, route_lane
+from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_ahead, lane_bend, lane_curvature, lane_turn_left,
+                                             lanes_beside, lanes_end, link_turn, route_lane)
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_car_mass
 from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
@@ -57,6 +60,7 @@ LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane band (bodies'
 INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
 LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
+STRAIGHT = 0.1  # [rad] a lane that turns less than this to its end is straight: the turn it leads into is the one ahead
 # SUMO's link states: red and red-yellow (about to turn green) stop, amber stops when it still can
 LIGHT_STATE = {"r": 1.0, "u": 1.0, "y": 0.5, "Y": 0.5}
 NAN = float("nan")
@@ -296,11 +300,36 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     def _turn_left(self, u: SumoUser) -> float:
         return lane_turn_left(self.net, u.lane, u.position, self._curvatures) if u.lane else float("inf")
 
+    def _bend(self, u: SumoUser) -> tuple[float, float, float]:
+        """The bend a road user is predicted along: (curvature [1/m], turn [rad], bend_at [m]).  On a
+        lane that still bends, that lane's (at its position, to its end; bend_at 0; a vehicle in a
+        junction: the mean curvature of the rest of its turn).  A vehicle on
+        a straight lane approaching a junction turn -- the next link of its route, the turn its
+        blinker and its lane's arrows show -- gets the turn's (:func:`sumo_route.link_turn`: the angle
+        between its lane and the one it turns into, over the link's internal lanes), beginning
+        where its lane ends (its centre's distance to there); a
+        car slowing before its left turn across the ego's path was predicted straight on (and to
+        stop), and the ego took the gap in front of it."""
+        curvature, turn = self._curvature(u), self._turn_left(u)
+        if u.lane.startswith(":") and u.key.startswith("vehicle:"):  # in a junction: the rest of its turn, its mean curvature
+            kappa, angle = lane_bend(self.net, u.lane, self._curvatures, u.position)
+            return kappa, angle, 0.0
+        if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
+            return curvature, turn, 0.0
+        links = self.traci.vehicle.getNextLinks(u.key.split(":", 1)[1])
+        link = links[0] if links else ("", False, False, False, "")  # (lane, priority, open, foe, via, state, direction, length)
+        kappa, angle = link_turn(self.net, u.lane, link[4], link[0], self._curvatures) if link[4] else (0.0, 0.0)
+        if angle <= STRAIGHT:
+            return curvature, turn, 0.0
+        ahead = float(self.net.getLane(u.lane).getLength()) - u.position + float(u.box[0, 2]) / 2.0
+        return kappa, angle, max(ahead, 0.0)
+
     def _road_user(self, u: SumoUser, ax: float) -> RoadUser:
         x, y, length, width, heading = (float(v) for v in u.box[0])
         vx, vy = u.velocity
+        curvature, turn, bend_at = self._bend(u)
         return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=ax, length=length,
-                        width=width, curvature=self._curvature(u), turn=self._turn_left(u))
+                        width=width, curvature=curvature, turn=turn, bend_at=bend_at)
 
     # -- the route ------------------------------------------------------------------------------
     def _lights(self, s: float) -> list[tuple[float, float]]:

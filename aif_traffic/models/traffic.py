@@ -4,8 +4,8 @@ State per particle (columns):
     0-5            ego point mass [s, vs, as, r, vr, ar] (m, m/s, m/s^2) in its route's lane frame
                    (:mod:`aif_traffic.route`: s along the route, r to the left of its centre line;
                    on a straight road along x the frame is the road frame, s = x, r = y)
-    6 + 11 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature]
-                   in the road frame
+    6 + 13 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature,
+                   turn, bend_at] in the road frame
     HIDDEN         not 0 where the particle holds a car hidden in each oncoming lane and on each
                    approach to the route (1 + which position on the approach's hidden stretch)
     SITES + 6 k    pedestrian site k: [present, crosses, x, y, vx, vy] (1/0, 1/0, m, m/s), road frame
@@ -44,7 +44,8 @@ ego's centre past the known occluders and the pedestrian's position when one is 
 Predictions (documented choice): each road user follows its lane as the driver sees it bend under
 it -- an arc of the lane's curvature at the user's position (a straight line on a straight lane) --
 at its speed, with its observed acceleration along the path until it stops (a braking leader is
-predicted to stop, not to go on at its current speed); a walking pedestrian (a body within
+predicted to stop, not to go on at its current speed) -- and a braking vehicle also keeping its
+speed (:meth:`vehicles_may_go_on`: it may be slowing for its turn, not stopping); a walking pedestrian (a body within
 ``PEDESTRIAN_EXTENT``) is predicted both walking on and standing where it is (it may stop in the
 ego's path, as SUMO's persons on a crossing do: :meth:`pedestrians_may_stop`).  The ego's planned (s, r) paths are mapped
 to the road frame through the route frame and met with the users there: each pair's gaps are
@@ -97,8 +98,8 @@ from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
 EGO_COLUMNS = 6
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
-SLOT_COLUMNS = 12
-VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN = range(SLOT_COLUMNS)
+SLOT_COLUMNS = 13
+VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN, UBEND = range(SLOT_COLUMNS)
 SLOTS = 16  # road users tracked at once (the nearest)
 HIDDEN = EGO_COLUMNS + SLOT_COLUMNS * SLOTS  # state column of the hidden-vehicle hypothesis
 MEMORY = 2.0  # [s] a user out of sight is still predicted this long
@@ -234,8 +235,9 @@ class TrafficModel:
         out[:, X], out[:, VX], out[:, AX], out[:, Y], out[:, VY], out[:, AY] = x, vx, ax, y, vy, ay
         s = self._slots(out)
         ux, uy, uvx, uvy, uh = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UAX],
-                                            s[..., UHD], s[..., UK], 1, s[..., UTURN])
+                                            s[..., UHD], s[..., UK], 1, s[..., UTURN], s[..., UBEND])
         s[..., UTURN] = np.maximum(s[..., UTURN] - np.abs(uh[..., 0] - s[..., UHD]), 0.0)  # what is left of its bend
+        s[..., UBEND] = np.maximum(s[..., UBEND] - np.hypot(ux[..., 0] - s[..., UX], uy[..., 0] - s[..., UY]), 0.0)
         s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UHD] = (ux[..., 0], uy[..., 0], uvx[..., 0],
                                                                          uvy[..., 0], uh[..., 0])
         s[..., VALID] = np.maximum(s[..., VALID] - self.dt, 0.0)
@@ -285,7 +287,8 @@ class TrafficModel:
             else:  # a free slot, else the stalest one not taken this step
                 free = np.flatnonzero(~live & ~taken)
                 k = free[0] if free.size else int(np.argmin(np.where(taken, np.inf, s[0, :, VALID])))
-            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn]
+            s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn,
+                       u.bend_at]
             taken[k] = True
             live[k] = True
         self._place_stop_lines(out, obs)
@@ -317,7 +320,7 @@ class TrafficModel:
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf]
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf, 0.0]
             ahead = self.zones[self.zones[:, 1] > f.s + EGO_LENGTH / 2.0] if self.zones.shape[0] else self.zones
             self.stopping |= bool(ahead.shape[0] and line <= ahead[:, 1].min())  # in the way through the next zone
 
@@ -346,7 +349,7 @@ class TrafficModel:
             if not slot.size:
                 continue
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
-                             EGO_WIDTH, np.pi, 0.0, np.inf]
+                             EGO_WIDTH, np.pi, 0.0, np.inf, 0.0]
         particles[held] = sub
 
     def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
@@ -377,7 +380,7 @@ class TrafficModel:
                 if not slot.size:
                     break
                 s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
-                                 h, kappa, np.inf]
+                                 h, kappa, np.inf, 0.0]
             particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
@@ -491,13 +494,15 @@ class TrafficModel:
         return Action(acceleration=float(action[0]), lateral_acceleration=float(action[1]))
 
     # -- predictions ----------------------------------------------------------------------------
-    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int, turn=None):
+    def predict(self, x, y, vx, vy, ax, heading, curvature, steps: int, turn=None, bend_at=None):
         """Road users ``steps`` steps ahead: arrays (...) -> (..., steps) of x, y, vx, vy, heading.
 
         Along an arc of the given curvature [1/m] (a straight line at 0) from the direction of the
         velocity (of ``heading`` when standing), the acceleration ``ax`` applied along the path until
         the user stops; with ``turn`` (...) [rad] (how far its lane still turns; inf: no end), the
-        arc ends once it has turned that far and the path goes on straight."""
+        arc ends once it has turned that far and the path goes on straight; with ``bend_at`` (...)
+        [m] the arc begins only that far ahead (straight on before it: a car signalling its turn
+        at the junction ahead)."""
         t = self.dt * np.arange(1, steps + 1)
         speed0 = np.hypot(vx, vy)
         moving = speed0 > 1e-6
@@ -512,6 +517,10 @@ class TrafficModel:
         if not np.any(k):  # straight lanes only: the line itself
             return (x[..., None] + cos * dist, y[..., None] + sin * dist, cos * v, sin * v,
                     np.broadcast_to(theta0, dist.shape).copy())
+        before = 0.0
+        if bend_at is not None and np.any(bend_at):  # straight on up to the bend
+            before = np.minimum(dist, np.asarray(bend_at, dtype=float)[..., None])
+            dist = dist - before
         straight = 0.0
         if turn is not None and np.any(np.isfinite(turn)):  # the bend ends: an arc, then a straight line
             limit = np.asarray(turn, dtype=float)[..., None]
@@ -524,7 +533,7 @@ class TrafficModel:
         dx = np.where(small, cos * dist - 0.5 * turn * dist * sin, (np.sin(theta) - sin) / k_safe)
         dy = np.where(small, sin * dist + 0.5 * turn * dist * cos, (cos - np.cos(theta)) / k_safe)
         c, s = np.where(small, cos, np.cos(theta)), np.where(small, sin, np.sin(theta))
-        dx, dy = dx + straight * c, dy + straight * s
+        dx, dy = dx + straight * c + before * cos, dy + straight * s + before * sin
         return x[..., None] + dx, y[..., None] + dy, c * v, s * v, np.where(moving[..., None], theta, heading[..., None])
 
     # -- rollouts -------------------------------------------------------------------------------
@@ -550,8 +559,9 @@ class TrafficModel:
         if np.any(valid):
             braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
             preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
-                                 s[..., UHD], s[..., UK], h, s[..., UTURN])  # (P, S, H) x, y, vx, vy, heading
+                                 s[..., UHD], s[..., UK], h, s[..., UTURN], s[..., UBEND])  # (P, S, H) x, y, vx, vy, heading
             *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
+            *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h)
             preds = tuple(paths)
         obs = groups = applied = None
         if contingent:  # (M, P, H): each particle drives its own branch
@@ -608,6 +618,26 @@ class TrafficModel:
                 np.concatenate([uvx, still], axis=1), np.concatenate([uvy, still], axis=1),
                 np.concatenate([uh, stand(uh)], axis=1), np.concatenate([slots, copies], axis=1),
                 np.concatenate([valid, walking[:, pick]], axis=1))
+
+    def vehicles_may_go_on(self, preds, slots, valid, h: int):
+        """Each vehicle seen braking (a body longer or wider than ``PEDESTRIAN_EXTENT``, faster than
+        ``WALKING``, decelerating) is also predicted keeping its speed along its lane: it may be
+        slowing for a bend or to a junction's lower speed, not stopping (SUMO's cars slow to an
+        internal lane's limit before they turn across the ego's path), so the driver does not take
+        a gap in front of one on the strength of its braking.  preds: the paths (x, y, vx, vy,
+        heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the same with the copies
+        appended along S."""
+        going = ((np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (slots[..., UAX] < 0.0)
+                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING))  # (P, S)
+        pick = np.flatnonzero(going.any(axis=0))
+        if not pick.size:
+            return (*preds, slots, valid)
+        copies = slots[:, pick].copy()
+        copies[..., UAX] = 0.0
+        more = self.predict(copies[..., UX], copies[..., UY], copies[..., UVX], copies[..., UVY], copies[..., UAX],
+                            copies[..., UHD], copies[..., UK], h, copies[..., UTURN], copies[..., UBEND])
+        paths = [np.concatenate([a, b], axis=1) for a, b in zip(preds, more)]
+        return (*paths, np.concatenate([slots, copies], axis=1), np.concatenate([valid, going[:, pick]], axis=1))
 
     def branched_paths(self, particles: np.ndarray, tree: np.ndarray, branch_of: np.ndarray, peds, sight=None):
         """The ego under contingency policies, step by step: tree (M, B, H, 2), branch_of (P,).

@@ -101,3 +101,67 @@ def test_sumo_inserts_the_ego_in_the_lane_its_route_frame_starts_on(two_lanes):
         assert world.traci.vehicle.getLaneID("ego") == "A0B0_1"
     finally:
         world.close()
+
+
+def test_a_car_on_a_straight_lane_is_told_the_turn_its_route_takes_at_the_junction_ahead(two_lanes):
+    """A SUMO car on the straight edge A1B1 whose route turns left at B1: its road user has the
+    left turn's mean curvature (+, left) and angle (about 90 degrees) from where its lane ends
+    (bend_at: its centre's distance to there); one going straight on at B1 has none."""
+    from aif_traffic.adapters import make_world
+    from aif_traffic.records import Action
+    from aif_traffic.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    (two_lanes / "bend.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input>'
+                                             "</configuration>")
+    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
+                             [f'world.sumo_config="{two_lanes / "bend.sumocfg"}"', 'ego.route=""',
+                              'ego.edges=["A0B0", "B0B1"]', "world.sumo_warmup=0.0"])
+    world = make_world(scenario)
+    try:
+        world.reset(0)
+        tr = world.traci
+        tr.route.add("left", ["A1B1", "B1B2"])
+        tr.route.add("straight", ["A1B1", "B1C1"])
+        tr.vehicle.add("turner", "left", departPos="40", departLane="1", departSpeed="8")
+        tr.vehicle.add("onward", "straight", departPos="40", departLane="0", departSpeed="8")
+        world.step(Action(acceleration=0.0, lateral_acceleration=0.0))
+        users = {u.key: u for u in world._users}
+        turner = world._road_user(users["vehicle:turner"], 0.0)
+        onward = world._road_user(users["vehicle:onward"], 0.0)
+        left = users["vehicle:turner"]
+        assert turner.turn == pytest.approx(np.pi / 2, abs=0.15) and turner.curvature > 0.02
+        ahead = world.net.getLane(left.lane).getLength() - left.position + 2.5
+        assert turner.bend_at == pytest.approx(ahead, abs=1e-6) and turner.bend_at > 5.0
+        assert onward.bend_at == 0.0 and onward.curvature == 0.0
+    finally:
+        world.close()
+
+
+def test_a_driver_without_lanes_changes_lanes_where_its_frame_does_over_a_short_window(two_lanes):
+    """The frame of the occlusion and time-sharing worlds (change = LANE_CHANGE): along B1B0, where
+    the route moves from lane 0 to lane 1, its centre line moves over within LANE_CHANGE m about
+    the edge's middle (route.lane_changes) and lies on a lane's centre line everywhere else (a
+    driver keeping to it stays within 0.5 m of a lane's centre outside its lane changes; over the
+    traffic model's 10 to 90 % blend it was 1.4 to 1.7 m off for most of the edge)."""
+    from aif_traffic.adapters.sumo_route import LANE_CHANGE, lane_on
+
+    net = read_net(two_lanes / "two.net.xml", internal=True)
+    ids = ["A1B1", "B1B0", "B0C0"]
+    short, wide = build_route(net, ids, LANE_CHANGE), build_route(net, ids)
+    middle = [p for p in short.pieces if not p.internal][1]
+    (a, b), = short.lane_changes
+    assert b - a == pytest.approx(LANE_CHANGE, rel=0.01) and 0.5 * (a + b) == pytest.approx(0.5 * (middle.s0 + middle.s1))
+    (wa, wb), = wide.lane_changes
+    wide_middle = [p for p in wide.pieces if not p.internal][1]
+    assert wa == pytest.approx(wide_middle.s0 + 0.1 * (wide_middle.s1 - wide_middle.s0)) and wb - wa > 2.0 * LANE_CHANGE
+
+    def off(route, s):
+        x, y, _ = route.frame.to_world(s, 0.0)
+        return abs(lane_on(net, route, s, float(x), float(y))[1])
+
+    samples = np.arange(0.5, short.end - 0.5, 1.0)
+    outside = [s for s in samples if not a - 0.5 <= s <= b + 0.5]
+    assert max(off(short, s) for s in outside) < 0.05
+    assert max(off(short, s) for s in samples if a <= s <= b) > 1.0  # (a lane change: it crosses between lanes)
+    assert max(off(wide, s) for s in outside) > 0.5  # the wide blend: more than 0.5 m off outside that window

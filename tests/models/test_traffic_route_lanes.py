@@ -136,3 +136,55 @@ def test_past_the_road_s_end_is_off_the_road(agent):
     assert lp[0, 0] == lp[0, 1] and lp[0, 2] == pytest.approx(lp[0, 0] + exit_cost) == lp[0, 3]  # front past 100 m
     model.condition(np.zeros((2, model.state_dim)), _observe(EAST, (80.0, 5.0, 0.0, 0.0), [[0.0, 1.0]]))
     assert np.all(model.lane_log_prob(np.zeros_like(ss), ss) == lp[0, 0])
+
+
+def test_a_car_signalling_a_turn_ahead_is_predicted_straight_to_it_then_round_it(agent):
+    """bend_at: a car 10 m before the bend it signals goes straight on for those 10 m (heading
+    unchanged), then round the bend (radius 6 m, 90 degrees), then straight; at bend_at 0 the arc
+    begins at once, as before."""
+    one = lambda v: np.array([v])  # noqa: E731
+    args = (one(0.0), one(0.0), one(8.0), one(0.0), one(0.0), one(0.0), one(1.0 / 6.0), 20, one(np.pi / 2))
+    x, y, _, _, h = agent.model.predict(*args, one(10.0))
+    straight = 8.0 * DT * np.arange(1, 21) <= 10.0 + 1e-9
+    assert np.all(h[0, straight] == 0.0) and np.all(y[0, straight] == 0.0)
+    arc = 6.0 * np.pi / 2
+    assert h[0, -1] == pytest.approx(np.pi / 2) and x[0, -1] == pytest.approx(16.0)
+    assert y[0, -1] == pytest.approx(6.0 + 32.0 - 10.0 - arc)
+    x0, y0, _, _, _ = agent.model.predict(*args, one(0.0))
+    assert x0[0, -1] == pytest.approx(6.0) and y0[0, -1] == pytest.approx(6.0 + 32.0 - arc)
+
+
+def _crossing(agent, user) -> float:
+    """The first acceleration of the driver at 9 m/s east on its lane with ``user`` in sight."""
+    state = (0.0, 9.0, 0.0, 0.0)
+    obs = _observe(EAST, state, [[0.0, 1.0]], road_users=(user,))
+    agent.reset(obs)
+    return float(agent.act(obs)[0].acceleration)
+
+
+def test_the_driver_does_not_take_the_gap_in_front_of_a_car_slowing_for_its_turn_across_its_way(agent):
+    """A car 20 m ahead and 8 m to the left, heading west on a straight lane at 11 m/s, braking at
+    4.5 m/s^2 and signalling the left turn 4 m ahead that takes it south across the ego's lane: the
+    ego brakes (predicted straight on -- or to stop, from its braking -- it was not in the way, and
+    the ego kept going into it: a generated spider junction, issue 14)."""
+    from aif_traffic.records import RoadUser
+
+    turning = RoadUser(id=1, kind="car", x=24.0, y=8.0, heading=np.pi, vx=-11.0, vy=0.0, ax=-4.5, length=5.0,
+                       width=1.8, curvature=1.0 / 8.0, turn=np.pi / 2, bend_at=4.0)
+    assert _crossing(agent, turning) < -1.0
+    straight_on = RoadUser(id=1, kind="car", x=24.0, y=8.0, heading=np.pi, vx=-11.0, vy=0.0, ax=0.0, length=5.0,
+                           width=1.8)
+    assert _crossing(agent, straight_on) > -0.5  # the same car going straight on along its lane: no reason to brake
+
+
+def test_a_car_braking_towards_the_ego_s_way_may_not_stop(agent):
+    """A car 25 m to the left heading south across the ego's lane 22 m ahead at 11 m/s, braking at
+    4.5 m/s^2: predicted to stop (braking harder, BRAKING_MARGIN) it would stand short of the
+    lane, but it may be slowing for a turn and keep going (vehicles_may_go_on): the ego brakes
+    for it as for the same car not braking (it kept going)."""
+    from aif_traffic.records import RoadUser
+
+    car = lambda ax: RoadUser(id=1, kind="car", x=22.0, y=25.0, heading=-np.pi / 2, vx=0.0, vy=-11.0, ax=ax,  # noqa: E731
+                              length=5.0, width=1.8)
+    assert _crossing(agent, car(0.0)) < -1.0
+    assert _crossing(agent, car(-4.5)) == pytest.approx(_crossing(agent, car(0.0)))

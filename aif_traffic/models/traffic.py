@@ -561,7 +561,8 @@ class TrafficModel:
             preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
                                  s[..., UHD], s[..., UK], h, s[..., UTURN], s[..., UBEND])  # (P, S, H) x, y, vx, vy, heading
             *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
-            *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h)
+            heading = float(self.frame.to_world(particles[0, X], 0.0)[2])  # [rad] the route's at the ego
+            *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h, heading)
             preds = tuple(paths)
         obs = groups = applied = None
         if contingent:  # (M, P, H): each particle drives its own branch
@@ -619,16 +620,19 @@ class TrafficModel:
                 np.concatenate([uh, stand(uh)], axis=1), np.concatenate([slots, copies], axis=1),
                 np.concatenate([valid, walking[:, pick]], axis=1))
 
-    def vehicles_may_go_on(self, preds, slots, valid, h: int):
-        """Each vehicle seen braking (a body longer or wider than ``PEDESTRIAN_EXTENT``, faster than
-        ``WALKING``, decelerating) is also predicted keeping its speed along its lane: it may be
-        slowing for a bend or to a junction's lower speed, not stopping (SUMO's cars slow to an
-        internal lane's limit before they turn across the ego's path), so the driver does not take
-        a gap in front of one on the strength of its braking.  preds: the paths (x, y, vx, vy,
-        heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the same with the copies
-        appended along S."""
+    def vehicles_may_go_on(self, preds, slots, valid, h: int, heading: float = 0.0):
+        """Each vehicle seen braking that does not go the ego's way (a body longer or wider than
+        ``PEDESTRIAN_EXTENT``, faster than ``WALKING``, decelerating, heading more than 60 degrees
+        off the route's ``heading`` [rad] at the ego: crossing or oncoming) is also predicted
+        keeping its speed along its lane: it may be slowing for a bend or to a junction's lower speed, not stopping (SUMO's
+        cars slow to an internal lane's limit before they turn across the ego's path), so the
+        driver does not take a gap in front of one on the strength of its braking.  (A car braking
+        behind the ego, or ahead of it, is not: its braking is for what is in its lane.)  preds:
+        the paths (x, y, vx, vy, heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the
+        same with the copies appended along S."""
+        crossing = np.cos(slots[..., UHD] - heading) < 0.5
         going = ((np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (slots[..., UAX] < 0.0)
-                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING))  # (P, S)
+                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing)  # (P, S)
         pick = np.flatnonzero(going.any(axis=0))
         if not pick.size:
             return (*preds, slots, valid)

@@ -188,3 +188,20 @@ def test_a_car_braking_towards_the_ego_s_way_may_not_stop(agent):
                               length=5.0, width=1.8)
     assert _crossing(agent, car(0.0)) < -1.0
     assert _crossing(agent, car(-4.5)) == pytest.approx(_crossing(agent, car(0.0)))
+
+
+def test_only_braking_cars_that_do_not_go_the_ego_s_way_are_also_predicted_going_on(agent):
+    """vehicles_may_go_on copies a braking car crossing the ego's way or oncoming, not one braking
+    behind it or ahead in its direction (copied, a car braking behind the ego standing at a red
+    light was predicted to run into it, and the ego fled over the stop line)."""
+    from aif_traffic.models.traffic import SLOT_COLUMNS, UAX, UHD, ULEN, UVX, UVY, UWID, UX, VALID
+
+    slots = np.zeros((1, 3, SLOT_COLUMNS))
+    for k, heading in enumerate((0.0, -np.pi / 2, np.pi)):  # behind the ego, crossing, oncoming
+        slots[0, k, [VALID, UX, ULEN, UWID, UHD, UAX]] = [1.0, -20.0 + 30.0 * k, 5.0, 1.8, heading, -3.0]
+        slots[0, k, UVX], slots[0, k, UVY] = 8.0 * np.cos(heading), 8.0 * np.sin(heading)
+    preds = agent.model.predict(slots[..., UX], slots[..., 3], slots[..., UVX], slots[..., UVY], slots[..., UAX],
+                                slots[..., UHD], np.zeros((1, 3)), 20)
+    *_, out, valid = agent.model.vehicles_may_go_on(preds, slots, slots[..., VALID] > 0.0, 20, 0.0)
+    assert out.shape[1] == 5 and list(out[0, 3:, UHD]) == [-np.pi / 2, np.pi] and np.all(out[0, 3:, UAX] == 0.0)
+    assert valid.shape == (1, 5)

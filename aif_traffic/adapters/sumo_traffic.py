@@ -145,6 +145,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         self.t = 0.0
         self._started = False
         self._curvatures: dict = {}  # lane id -> curvature profile (sumo_route.lane_curvature)
+        self._links: dict[str, tuple] = {}  # vehicle key -> its next link this step (SUMO's, read by _bend)
         self._init_run(run)
 
     @classmethod
@@ -316,8 +317,10 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             return kappa, angle, 0.0
         if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
             return curvature, turn, 0.0
-        links = self.traci.vehicle.getNextLinks(u.key.split(":", 1)[1])
-        link = links[0] if links else ("", False, False, False, "")  # (lane, priority, open, foe, via, state, direction, length)
+        link = self._links.get(u.key)
+        if link is None:  # SUMO's next link of its route, once a step (none once the simulation is closed)
+            links = self.traci.vehicle.getNextLinks(u.key.split(":", 1)[1]) if self._started else ()
+            link = self._links[u.key] = links[0] if links else ("", False, False, False, "")  # (lane, priority, open, foe, via, ...)
         kappa, angle = link_turn(self.net, u.lane, link[4], link[0], self._curvatures) if link[4] else (0.0, 0.0)
         if angle <= STRAIGHT:
             return curvature, turn, 0.0
@@ -370,6 +373,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
                          ar=float(self.accel[1]))
 
     def _observe(self) -> Observation:
+        self._links = {}  # a new step: the vehicles' next links are read again (_bend)
         users = tuple(self._road_user(u, self._acceleration(u)) for u in self.visible_users())
         self._speeds = {u.uid: u.speed for u in self._users}
         lanes, width, limit = self.lanes()

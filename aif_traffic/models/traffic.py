@@ -45,7 +45,8 @@ Predictions (documented choice): each road user follows its lane as the driver s
 it -- an arc of the lane's curvature at the user's position (a straight line on a straight lane) --
 at its speed, with its observed acceleration along the path until it stops (a braking leader is
 predicted to stop, not to go on at its current speed) -- and a braking vehicle also keeping its
-speed (:meth:`vehicles_may_go_on`: it may be slowing for its turn, not stopping); a walking pedestrian (a body within
+speed (:meth:`vehicles_may_go_on`: one crossing or oncoming, braking before the turn it
+signals, may be slowing for its turn, not stopping); a walking pedestrian (a body within
 ``PEDESTRIAN_EXTENT``) is predicted both walking on and standing where it is (it may stop in the
 ego's path, as SUMO's persons on a crossing do: :meth:`pedestrians_may_stop`).  The ego's planned (s, r) paths are mapped
 to the road frame through the route frame and met with the users there: each pair's gaps are
@@ -621,18 +622,19 @@ class TrafficModel:
                 np.concatenate([valid, walking[:, pick]], axis=1))
 
     def vehicles_may_go_on(self, preds, slots, valid, h: int, heading: float = 0.0):
-        """Each vehicle seen braking that does not go the ego's way (a body longer or wider than
-        ``PEDESTRIAN_EXTENT``, faster than ``WALKING``, decelerating, heading more than 60 degrees
-        off the route's ``heading`` [rad] at the ego: crossing or oncoming) is also predicted
-        keeping its speed along its lane: it may be slowing for a bend or to a junction's lower speed, not stopping (SUMO's
-        cars slow to an internal lane's limit before they turn across the ego's path), so the
-        driver does not take a gap in front of one on the strength of its braking.  (A car braking
-        behind the ego, or ahead of it, is not: its braking is for what is in its lane.)  preds:
+        """Each vehicle seen braking before the turn it signals that does not go the ego's way (a
+        body longer or wider than ``PEDESTRIAN_EXTENT``, faster than ``WALKING``, decelerating, a
+        bend ahead of it -- ``bend_at`` > 0 --, heading more than 60 degrees off the route's
+        ``heading`` [rad] at the ego: crossing or oncoming) is also predicted keeping its speed
+        along its path: it may be slowing for its turn, not stopping (SUMO's cars slow to an
+        internal lane's limit before they turn across the ego's path), so the driver does not
+        take a gap in front of one on the strength of its braking.  (A car braking behind the ego
+        or ahead of it, or braking in a junction, is not: its braking is for what is in its way.)  preds:
         the paths (x, y, vx, vy, heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the
         same with the copies appended along S."""
         crossing = np.cos(slots[..., UHD] - heading) < 0.5
         going = ((np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (slots[..., UAX] < 0.0)
-                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing)  # (P, S)
+                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing & (slots[..., UBEND] > 0.0))  # (P, S)
         pick = np.flatnonzero(going.any(axis=0))
         if not pick.size:
             return (*preds, slots, valid)

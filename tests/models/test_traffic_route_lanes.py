@@ -165,8 +165,8 @@ def _crossing(agent, user) -> float:
 def test_the_driver_does_not_take_the_gap_in_front_of_a_car_slowing_for_its_turn_across_its_way(agent):
     """A car 20 m ahead and 8 m to the left, heading west on a straight lane at 11 m/s, braking at
     4.5 m/s^2 and signalling the left turn 4 m ahead that takes it south across the ego's lane: the
-    ego brakes (predicted straight on -- or to stop, from its braking -- it was not in the way, and
-    the ego kept going into it: a generated spider junction, issue 14)."""
+    ego brakes (predicted straight on -- or to stop, from its braking, within its turn -- it was
+    not in the way, and the ego kept going into it: a generated spider junction, issue 14)."""
     from aif_traffic.records import RoadUser
 
     turning = RoadUser(id=1, kind="car", x=24.0, y=8.0, heading=np.pi, vx=-11.0, vy=0.0, ax=-4.5, length=5.0,
@@ -177,31 +177,21 @@ def test_the_driver_does_not_take_the_gap_in_front_of_a_car_slowing_for_its_turn
     assert _crossing(agent, straight_on) > -0.5  # the same car going straight on along its lane: no reason to brake
 
 
-def test_a_car_braking_towards_the_ego_s_way_may_not_stop(agent):
-    """A car 25 m to the left heading south across the ego's lane 22 m ahead at 11 m/s, braking at
-    4.5 m/s^2: predicted to stop (braking harder, BRAKING_MARGIN) it would stand short of the
-    lane, but it may be slowing for a turn and keep going (vehicles_may_go_on): the ego brakes
-    for it as for the same car not braking (it kept going)."""
-    from aif_traffic.records import RoadUser
+def test_only_braking_cars_before_a_turn_not_going_the_ego_s_way_are_also_predicted_going_on(agent):
+    """vehicles_may_go_on copies a car braking before the turn it signals (bend_at > 0) that
+    crosses the ego's way or comes towards it -- not one braking behind the ego or ahead in its
+    direction (copied, a car braking behind the ego standing at a red light was predicted to run
+    into it, and the ego fled over the stop line), nor one braking with no turn ahead (for a light
+    or a queue: copied, the ego waited for cars yielding in a junction until its run ended)."""
+    from aif_traffic.models.traffic import SLOT_COLUMNS, UAX, UBEND, UHD, ULEN, UVX, UVY, UWID, UX, VALID
 
-    car = lambda ax: RoadUser(id=1, kind="car", x=22.0, y=25.0, heading=-np.pi / 2, vx=0.0, vy=-11.0, ax=ax,  # noqa: E731
-                              length=5.0, width=1.8)
-    assert _crossing(agent, car(0.0)) < -1.0
-    assert _crossing(agent, car(-4.5)) == pytest.approx(_crossing(agent, car(0.0)))
-
-
-def test_only_braking_cars_that_do_not_go_the_ego_s_way_are_also_predicted_going_on(agent):
-    """vehicles_may_go_on copies a braking car crossing the ego's way or oncoming, not one braking
-    behind it or ahead in its direction (copied, a car braking behind the ego standing at a red
-    light was predicted to run into it, and the ego fled over the stop line)."""
-    from aif_traffic.models.traffic import SLOT_COLUMNS, UAX, UHD, ULEN, UVX, UVY, UWID, UX, VALID
-
-    slots = np.zeros((1, 3, SLOT_COLUMNS))
-    for k, heading in enumerate((0.0, -np.pi / 2, np.pi)):  # behind the ego, crossing, oncoming
-        slots[0, k, [VALID, UX, ULEN, UWID, UHD, UAX]] = [1.0, -20.0 + 30.0 * k, 5.0, 1.8, heading, -3.0]
+    rows = ((0.0, 5.0), (-np.pi / 2, 5.0), (np.pi, 5.0), (-np.pi / 2, 0.0))  # behind, crossing, oncoming, no turn
+    slots = np.zeros((1, len(rows), SLOT_COLUMNS))
+    for k, (heading, bend) in enumerate(rows):
+        slots[0, k, [VALID, UX, ULEN, UWID, UHD, UAX, UBEND]] = [1.0, -20.0 + 30.0 * k, 5.0, 1.8, heading, -3.0, bend]
         slots[0, k, UVX], slots[0, k, UVY] = 8.0 * np.cos(heading), 8.0 * np.sin(heading)
     preds = agent.model.predict(slots[..., UX], slots[..., 3], slots[..., UVX], slots[..., UVY], slots[..., UAX],
-                                slots[..., UHD], np.zeros((1, 3)), 20)
+                                slots[..., UHD], np.zeros((1, len(rows))), 20)
     *_, out, valid = agent.model.vehicles_may_go_on(preds, slots, slots[..., VALID] > 0.0, 20, 0.0)
-    assert out.shape[1] == 5 and list(out[0, 3:, UHD]) == [-np.pi / 2, np.pi] and np.all(out[0, 3:, UAX] == 0.0)
-    assert valid.shape == (1, 5)
+    assert out.shape[1] == 6 and list(out[0, 4:, UHD]) == [-np.pi / 2, np.pi] and np.all(out[0, 4:, UAX] == 0.0)
+    assert list(out[0, 4:, UX]) == [10.0, 40.0] and valid.shape == (1, 6)

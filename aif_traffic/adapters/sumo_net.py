@@ -35,7 +35,7 @@ import numpy as np
 
 from aif_traffic.adapters.sumo_sites import SiteWalk, crossing_sites, site_walk
 from aif_traffic.adapters.sumo_options import ParsedOption, parse_options
-from aif_traffic.adapters.sumo_route import StopLine, build_route, passenger_connections, passenger_lanes
+from aif_traffic.adapters.sumo_route import LANE_CHANGE, StopLine, build_route, passenger_connections, passenger_lanes
 from aif_traffic.route import RouteFrame
 from aif_traffic.resources import DATA
 from aif_traffic.scenario import EGO_LENGTH, PedestrianSite, Scenario, ScenarioError, check_scenario
@@ -124,6 +124,10 @@ class EgoRoute:
     in order (each edge's ego lane; in a route frame its junctions' internal lanes too);
     stop_lines: the route's traffic lights (:class:`~aif_traffic.adapters.sumo_route.StopLine`),
     each at its stop line's road x [m] (s in a route frame, SUMO x along +x).
+    lane_changes: [x_from, x_to] [m] of each stretch of a route frame along which its centre line
+    moves from one lane to the next (``sumo_route.LANE_CHANGE`` m about an edge's middle) -- the
+    lane changes of a driver without lanes, who keeps to the frame's centre line: outside them it
+    is on a lane's centre line.
     """
 
     edges: tuple[str, ...]
@@ -136,6 +140,7 @@ class EgoRoute:
     frame: RoadFrame = RoadFrame()
     lanes: tuple[str, ...] = ()
     stop_lines: tuple[StopLine, ...] = ()
+    lane_changes: tuple[tuple[float, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -288,7 +293,7 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
     passenger cars, the first lane of the frame is world.lane_width wide, and the ego starts on it."""
     check_passenger_route(edges, where)
     framed = read_net(files.net, internal=True)
-    route = build_route(framed, ids)
+    route = build_route(framed, ids, LANE_CHANGE)  # its driver has no lanes: it changes lanes where the frame does
     first = route.pieces[0]
     width = float(framed.getLane(first.lane).getWidth())
     if abs(width - scenario.world.lane_width) > 1e-6:
@@ -308,8 +313,9 @@ def _framed_route(scenario: Scenario, files: SumoFiles, ids: list[str], edges: l
         start_x = first.frame_s(ego.depart_pos) - EGO_LENGTH / 2.0
     speed = ego.speed if ego.depart_speed is None else ego.depart_speed
     lanes = tuple(dict.fromkeys(p.lane for p in route.pieces))
+    changes = tuple((float(a), float(b)) for a, b in route.lane_changes)
     return EgoRoute(tuple(ids), key, first.lane, 0.0, x_range, start_x, speed, RoadFrame(0.0, route.frame), lanes,
-                    route.stop_lines)
+                    route.stop_lines, changes)
 
 
 def ego_route(scenario: Scenario, files: SumoFiles, net) -> EgoRoute:

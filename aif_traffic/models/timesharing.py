@@ -101,6 +101,7 @@ class TimesharingModel:
         self.exact_look = max(w.glance_noise) == 0.0
         self.prediction = pl.lateral_prediction
         self.compiled = use_compiled(pl.compiled)  # the belief course's compiled twin (glance_kernel)
+        self._lateral_cov: tuple[np.ndarray, np.ndarray] | None = None  # (particles, their (y, θ, δ) covariance)
         self.scored_always = pref.lane_keeping_scored == "states"
         self.lane_shape = pref.lane_keeping
         self.spread = pref.lane_keeping_spread
@@ -378,6 +379,17 @@ class TimesharingModel:
         exit_p = ndtr((-half - mean_y) / sd) + ndtr((mean_y - half) / sd)
         return keep + exit_p * pref.lane_exit.penalty
 
+    def lateral_covariance(self, particles: np.ndarray) -> np.ndarray:
+        """(3, 3) covariance of the particles' (y, θ, δ) (zeros for one particle), computed once
+        for the particles of a decision: its CEM iterations roll the same particles out."""
+        cached = self._lateral_cov
+        if cached is not None and cached[0].shape == particles.shape and np.array_equal(cached[0], particles):
+            return cached[1]
+        lateral = particles[:, [Y, TH, DL]]
+        cov = np.cov(lateral, rowvar=False, bias=True) if particles.shape[0] > 1 else np.zeros((3, 3))
+        self._lateral_cov = (particles.copy(), cov)
+        return cov
+
     def belief_rollout(self, particles: np.ndarray, plans: np.ndarray) -> Rollout:
         """The plan's mean path with the driver's predicted belief spread along it.
 
@@ -393,8 +405,7 @@ class TimesharingModel:
         accs = (speeds - entering) / self.dt
         ys, ths = self.lateral_paths(mean[None], plans, entering, np.zeros((h, 1)))  # (H, M, 1)
         half = self.half_width_at(self.along_paths(mean[None], ths, entering)[:, :, 0].T) if self.sections else None
-        lateral = particles[:, [Y, TH, DL]]
-        cov = np.cov(lateral, rowvar=False, bias=True) if particles.shape[0] > 1 else np.zeros((3, 3))
+        cov = self.lateral_covariance(particles)
         on_road = plans[:, :, 2] >= 0.5
         if self.compiled:
             var_y, info = glance_kernel.belief_course(

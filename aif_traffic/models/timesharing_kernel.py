@@ -5,7 +5,8 @@ One loop over (plan, step): the closed-form expected log density of the Gaussian
 -(μ² + σ²) / 2s² + log-normaliser with s = ``lane_keeping_spread`` · W(x), and the lane-exit
 probability Φ((-W/2 - μ) / σ) + Φ((μ - W/2) / σ) times its penalty, as the numpy reference does
 with whole-array operations (the tests compare the two).  Φ is ½ erfc(-z / √2), the same
-function as ``scipy.special.ndtr`` to rounding.
+function as ``scipy.special.ndtr`` to rounding; an edge more than ``FAR`` √2 σ away is not
+evaluated (its probability times the lane-exit penalty is below 1e-26).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 from aif_traffic.compiled import kernel
 
 _SQRT_HALF = math.sqrt(0.5)
+FAR = 8.0  # erfc beyond this is below 1.2e-29: an edge this many √2 σ away adds nothing a double can hold
 
 
 @kernel
@@ -35,6 +37,11 @@ def lane_values(mean_y, var_y, on_road, half, spread, constant, scored_always, e
                 s = 2.0 * spread * w
                 keep = -0.5 * (mu * mu + var) / (s * s) + constant
             sd = max(math.sqrt(var), 1e-9)
-            exit_p = 0.5 * math.erfc((w + mu) / sd * _SQRT_HALF) + 0.5 * math.erfc((mu - w) / sd * -_SQRT_HALF)
+            exit_p = 0.0
+            left, right = (w + mu) / sd * _SQRT_HALF, (w - mu) / sd * _SQRT_HALF
+            if left < FAR:
+                exit_p += 0.5 * math.erfc(left)
+            if right < FAR:
+                exit_p += 0.5 * math.erfc(right)
             out[i, t] = keep + exit_p * exit_penalty
     return out

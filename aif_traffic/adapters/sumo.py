@@ -14,7 +14,9 @@ contact counts) or when the ego's body overlaps the body of a SUMO person (each 
 :data:`~aif_traffic.geometry.MIN_BODY_SIZE`) or vehicle by our own geometric check, at
 :data:`CONTACT_FRAMES` frames per step interpolated between the step's start and end (the 15 Hz
 of the highway backend), so that a contact SUMO misses (vehicles in other lanes, a person between
-two steps) is still counted.  The first contact latches ``collision`` and the ego's speed then
+two steps) is still counted; a road user that moved sideways by more than :data:`LANE_JUMP` in the
+step changed lanes at once, as SUMO's lane changes are by default, and is checked where it was
+until the step's last frame and where it is at that frame.  The first contact latches ``collision`` and the ego's speed then
 (``contact_speed``); from then on the ego stops.
 
 Frames (:class:`~aif_traffic.adapters.sumo_net.RoadFrame`): on a route whose ego lane runs along
@@ -71,6 +73,7 @@ EGO_ROUTE = "aif_ego_route"  # the ego's route as added to SUMO (its edges from 
 NAN = float("nan")
 CONTACT_FRAMES = 3  # geometric contact checks per 0.2 s step (15 Hz, as highway-env's frames)
 CONTACT_RADIUS = 25.0  # [m], road users whose reference point is farther from the ego's centre are not checked
+LANE_JUMP = 1.0  # [m] sideways in one 0.2 s step (5 m/s): a road user moving more changed lanes at once (SUMO's default)
 STRAIGHT_WAIT = 1e6  # [s] the waiting stage of a person who walks straight across under moveToXY
 # the types the worlds add when the files define none of that id: (SUMO type copied, setter -> value [m])
 PROJECT_TYPES = {
@@ -324,17 +327,24 @@ class SumoWorld(ABC):
                               bodies: dict[str, np.ndarray]) -> float | None:
         """The first of the step's CONTACT_FRAMES frames (as a fraction of the step, in (0, 1]) at
         which the ego's body touches a road user's, None when it touches none.  Centres are
-        interpolated linearly between the step's start and end; sizes and headings are the end's."""
+        interpolated linearly between the step's start and end; sizes and headings are the end's.
+        A road user that moved sideways (across its end heading) by more than LANE_JUMP in the step
+        changed lanes the way SUMO does by default, at once: it is where it was until the step's
+        last frame and where it is at that frame, not swept across the lanes between."""
         if not bodies:
             return None
         ids = list(bodies)
         end = np.concatenate([bodies[i] for i in ids])  # (B, 5)
         start = np.concatenate([self._last_bodies.get(i, bodies[i]) for i in ids])
+        moved = end[:, :2] - start[:, :2]
+        jumped = np.abs(-moved[:, 0] * np.sin(end[:, 4]) + moved[:, 1] * np.cos(end[:, 4])) > LANE_JUMP
         (x0, y0, h0, _), (x1, y1, h1, _) = self._last_pose, pose
         for k in range(1, CONTACT_FRAMES + 1):
             f = k / CONTACT_FRAMES
             others = end.copy()
-            others[:, :2] = start[:, :2] + f * (end[:, :2] - start[:, :2])
+            others[:, :2] = start[:, :2] + f * moved
+            if k < CONTACT_FRAMES:
+                others[jumped, :2] = start[jumped, :2]
             ego = geometry.body_box(x0 + f * (x1 - x0), y0 + f * (y1 - y0), EGO_LENGTH, EGO_WIDTH, h0 + f * (h1 - h0))
             if geometry.boxes_touch(ego, others).any():
                 return f

@@ -165,3 +165,29 @@ def test_a_driver_without_lanes_changes_lanes_where_its_frame_does_over_a_short_
     assert max(off(short, s) for s in outside) < 0.05
     assert max(off(short, s) for s in samples if a <= s <= b) > 1.0  # (a lane change: it crosses between lanes)
     assert max(off(wide, s) for s in outside) > 0.5  # the wide blend: more than 0.5 m off outside that window
+
+
+def test_a_car_that_changes_lanes_at_once_is_not_swept_across_the_ego(monkeypatch):
+    """SUMO changes lanes within one step: a car overtaking 3.5 m to the ego's left that ends the
+    step in the ego's lane 0.5 m ahead of its front was never across the ego's front corner, so
+    the contact check does not latch a touch (r2 A seed 0 of the netgenerate checks), where a
+    linear sweep across the lanes does; the same cut-in ending on the ego does touch, and a car
+    sliding 0.8 m sideways is still swept (a continuous move)."""
+    from aif_traffic.adapters import sumo
+    from aif_traffic.geometry import body_box
+    from aif_traffic.scenario import EGO_LENGTH
+
+    world = object.__new__(sumo.SumoOcclusionWorld)  # only the contact geometry: no simulation
+    ego_end = (2.0, 0.0, 0.0, 10.0)
+    front = ego_end[0] + EGO_LENGTH / 2.0
+    start = {"car": body_box(front - 3.5 - 2.0 + 2.25, 3.5, 4.5, 1.8)}  # beside the ego, 17.5 m/s
+    end = {"car": body_box(front + 0.5 + 2.25, 0.0, 4.5, 1.8)}  # in its lane, rear 0.5 m ahead of its front
+    world._last_pose, world._last_bodies = (0.0, 0.0, 0.0, 10.0), start
+    assert world._first_touching_frame(ego_end, end) is None
+    monkeypatch.setattr(sumo, "LANE_JUMP", np.inf)  # the sweep the check did before
+    assert world._first_touching_frame(ego_end, end) == pytest.approx(2.0 / 3.0)
+    monkeypatch.undo()
+    onto = {"car": body_box(front - 1.0, 0.0, 4.5, 1.8)}
+    assert world._first_touching_frame(ego_end, onto) == 1.0
+    world._last_bodies = {"car": body_box(1.0, 2.6, 4.5, 1.8)}
+    assert world._first_touching_frame(ego_end, {"car": body_box(1.5, 1.8, 4.5, 1.8)}) is not None

@@ -18,22 +18,13 @@ from aif_traffic.models import make_agent
 from aif_traffic.route import RouteFrame
 from aif_traffic.runner import run_episode
 from aif_traffic.scenario import load_scenario
+from tests.adapters.test_sumo_occlusion_frame import STREET  # the street: sidewalk, bus bay, the ego's lane
 
 pytest.importorskip("libsumo")
 sumo = pytest.importorskip("sumo")
 BIN = Path(sumo.SUMO_HOME) / "bin"
 ROOT = Path(__file__).resolve().parents[2]
 TURN = ROOT / "scenarios" / "occlusion_bus_stop_turn_sumo.toml"
-# the street of test_sumo_occlusion_frame: sidewalk, bus bay, the ego's lane (its centre 1.6 m right of the nodes' line)
-STREET = """<edges>
-  <edge id="ab" from="a" to="b" numLanes="3" speed="13.89">
-    <lane index="0" allow="pedestrian" width="2.0"/><lane index="1" allow="bus" width="3.2"/>
-    <lane index="2" disallow="pedestrian" width="3.2"/>
-  </edge>
-  <edge id="ba" from="b" to="a" numLanes="2" speed="13.89">
-    <lane index="0" allow="pedestrian" width="2.0"/><lane index="1" disallow="pedestrian" width="3.2"/>
-  </edge>
-</edges>"""
 # a building behind the sidewalk on the right, x 40-107 m, 0.2 m back from it (road y -7.0 to -20.0 m);
 # the site (109, -9) is the mouth of a passage 2 m past its corner, hidden from the ego's centre until x = 100 m
 LANE_Y = -1.6  # SUMO y of the ego lane's centre on the street along +x

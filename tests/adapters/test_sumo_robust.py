@@ -18,6 +18,20 @@ sumo = pytest.importorskip("sumo")
 BIN = Path(sumo.SUMO_HOME) / "bin"
 
 
+def _grid_world(folder: Path, stem: str):
+    """The traffic world on the two-lane grid in ``folder`` (a config ``<stem>.sumocfg`` for it),
+    the ego on A0B0 then B0B1, no warm-up."""
+    from aif_traffic.adapters import make_world
+    from aif_traffic.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    config = folder / f"{stem}.sumocfg"
+    config.write_text('<configuration><input><net-file value="two.net.xml"/></input></configuration>')
+    return make_world(load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
+                                    [f'world.sumo_config="{config}"', 'ego.route=""', 'ego.edges=["A0B0", "B0B1"]',
+                                     "world.sumo_warmup=0.0"]))
+
+
 @pytest.fixture(scope="module")
 def two_lanes(tmp_path_factory) -> Path:
     """A 3 x 3 netgenerate grid, two 3.2 m lanes a direction."""
@@ -85,16 +99,7 @@ def test_sumo_inserts_the_ego_in_the_lane_its_route_frame_starts_on(two_lanes):
     """A route turning left at the end of its first edge starts on lane 1: SUMO inserts the ego
     there (departLane), so its check for room is made in the lane the ego then drives (it had
     inserted it on lane 0, beside a car in lane 1, into which the ego was put: a collision at t = 0)."""
-    from aif_traffic.adapters import make_world
-    from aif_traffic.scenario import load_scenario
-    from tests.conftest import SCENARIOS
-
-    (two_lanes / "two.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input>'
-                                            "</configuration>")
-    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
-                             [f'world.sumo_config="{two_lanes / "two.sumocfg"}"', 'ego.route=""',
-                              'ego.edges=["A0B0", "B0B1"]', "world.sumo_warmup=0.0"])
-    world = make_world(scenario)
+    world = _grid_world(two_lanes, "two")
     try:
         world.reset(0)
         assert world.route.pieces[0].lane == "A0B0_1"
@@ -107,17 +112,9 @@ def test_a_car_on_a_straight_lane_is_told_the_turn_its_route_takes_at_the_juncti
     """A SUMO car on the straight edge A1B1 whose route turns left at B1: its road user has the
     left turn's mean curvature (+, left) and angle (about 90 degrees) from where its lane ends
     (bend_at: its centre's distance to there); one going straight on at B1 has none."""
-    from aif_traffic.adapters import make_world
     from aif_traffic.records import Action
-    from aif_traffic.scenario import load_scenario
-    from tests.conftest import SCENARIOS
 
-    (two_lanes / "bend.sumocfg").write_text('<configuration><input><net-file value="two.net.xml"/></input>'
-                                             "</configuration>")
-    scenario = load_scenario(SCENARIOS / "traffic" / "grid_sumo.toml",
-                             [f'world.sumo_config="{two_lanes / "bend.sumocfg"}"', 'ego.route=""',
-                              'ego.edges=["A0B0", "B0B1"]', "world.sumo_warmup=0.0"])
-    world = make_world(scenario)
+    world = _grid_world(two_lanes, "bend")
     try:
         world.reset(0)
         tr = world.traci

@@ -3,7 +3,6 @@ configuration's additional files block the line of sight to a pedestrian site, i
 sensor and in the driver's model, along +x (SUMO's frame shifted) and in a route's lane frame."""
 
 import math
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -18,11 +17,10 @@ from aif_traffic.models import make_agent
 from aif_traffic.route import RouteFrame
 from aif_traffic.runner import run_episode
 from aif_traffic.scenario import load_scenario
-from tests.adapters.test_sumo_occlusion_frame import STREET  # the street: sidewalk, bus bay, the ego's lane
+from tests.adapters.test_sumo_occlusion_frame import build_street  # the street: sidewalk, bus bay, the ego's lane
 
 pytest.importorskip("libsumo")
-sumo = pytest.importorskip("sumo")
-BIN = Path(sumo.SUMO_HOME) / "bin"
+pytest.importorskip("sumo")
 ROOT = Path(__file__).resolve().parents[2]
 TURN = ROOT / "scenarios" / "occlusion_bus_stop_turn_sumo.toml"
 # a building behind the sidewalk on the right, x 40-107 m, 0.2 m back from it (road y -7.0 to -20.0 m);
@@ -38,12 +36,7 @@ def _street(folder: Path, angle: float, building: bool) -> Path:
     an additional file when ``building``."""
     c, s = math.cos(angle), math.sin(angle)
     rot = lambda x, y: (c * x - s * y, s * x + c * y)  # noqa: E731
-    nodes = "".join(f'<node id="{k}" x="{rot(x, 0.0)[0]:.6f}" y="{rot(x, 0.0)[1]:.6f}"/>' for k, x in (("a", 0.0), ("b", 200.0)))
-    (folder / "n.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
-    (folder / "n.edg.xml").write_text(STREET)
-    subprocess.run([str(BIN / "netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", "street.net.xml",
-                    "--offset.disable-normalization", "true", "--no-turnarounds", "true"], cwd=folder, check=True,
-                   capture_output=True)
+    build_street(folder, angle)
     shape = " ".join("{:.6f},{:.6f}".format(*rot(x, y + LANE_Y)) for x, y in BUILDING)
     (folder / "b.poly.xml").write_text(f'<additional><poly id="house" type="building" color="grey" fill="1" '
                                        f'shape="{shape}"/></additional>')

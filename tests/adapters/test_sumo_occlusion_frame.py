@@ -39,19 +39,25 @@ STREET = """<edges>
 ROTATIONS = {"+x": 0.0, "-x": math.pi, "-y": -math.pi / 2.0}
 
 
+def build_street(folder: Path, angle: float) -> None:
+    """STREET as street.net.xml in ``folder``: 200 m from (0, 0) along ``angle`` [rad] (its nodes
+    rotated, netconvert the same)."""
+    c, s = math.cos(angle), math.sin(angle)
+    nodes = "".join(f'<node id="{k}" x="{c * x:.6f}" y="{s * x:.6f}"/>' for k, x in (("a", 0.0), ("b", 200.0)))
+    (folder / "n.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (folder / "n.edg.xml").write_text(STREET)
+    subprocess.run([str(BIN / "netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", "street.net.xml",
+                    "--offset.disable-normalization", "true", "--no-turnarounds", "true"], cwd=folder, check=True,
+                   capture_output=True)
+
+
 @pytest.fixture(scope="module")
 def streets(tmp_path_factory) -> dict[str, Path]:
     """The 200 m street from (0, 0) built along +x, -x and -y (its nodes rotated, netconvert the same)."""
     out = {}
     for name, angle in ROTATIONS.items():
         folder = tmp_path_factory.mktemp("street")
-        c, s = math.cos(angle), math.sin(angle)
-        nodes = "".join(f'<node id="{k}" x="{c * x:.6f}" y="{s * x:.6f}"/>' for k, x in (("a", 0.0), ("b", 200.0)))
-        (folder / "n.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
-        (folder / "n.edg.xml").write_text(STREET)
-        subprocess.run([str(BIN / "netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", "street.net.xml",
-                        "--offset.disable-normalization", "true", "--no-turnarounds", "true"], cwd=folder, check=True,
-                       capture_output=True)
+        build_street(folder, angle)
         (folder / "street.sumocfg").write_text('<configuration><input><net-file value="street.net.xml"/></input>'
                                                "</configuration>")
         out[name] = folder / "street.sumocfg"

@@ -93,7 +93,7 @@ from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
 from aif_traffic.models.stop_lines import must_stop
-from aif_traffic.models.traffic_kernel import site_paths
+from aif_traffic.models.traffic_kernel import ego_paths_lateral, pair_terms, site_paths
 from aif_traffic.records import LANE_AHEAD_STEP, Action, Observation, RoadUser
 from aif_traffic.route import RouteFrame
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
@@ -192,6 +192,9 @@ class TrafficModel:
         self.null = pl.kde_null
         self.fronts: np.ndarray | None = None  # (A,) [m] per approach to the route, known empty below (hidden_traffic)
         self.walls = np.zeros((0, 4))  # (W, 4) the walls near the ego that block sight (Observation.walls), this step's
+        self._epoch = 0  # observations taken in (condition): what the cached user paths were made under
+        self._paths_key: tuple | None = None  # (epoch, horizon, particles) of the cached user_paths
+        self._paths: tuple = ()
 
     @property
     def state_dim(self) -> int:
@@ -202,6 +205,7 @@ class TrafficModel:
         """The ego at its start; the hidden-vehicle hypothesis stratified so that round(n p) particles
         hold one (p = ``belief.p_hidden_vehicle``)."""
         self.fronts = None  # a new episode: nothing known of the approaches yet
+        self._epoch += 1
         p = np.zeros((n, self.state_dim))
         p[:, X], p[:, VX], p[:, Y] = self.ego_start.x, self.ego_start.speed, self.ego_start.y
         strata = (rng.random() + np.arange(n)) / n
@@ -252,6 +256,7 @@ class TrafficModel:
     def condition(self, particles: np.ndarray, obs: Observation) -> np.ndarray:
         """The ego's kinematics (in its route's lane frame where the world gives one) and every road
         user in sight are observed exactly."""
+        self._epoch += 1
         out = particles.copy()
         if obs.route is not None and obs.frame_pose is not None:
             self.frame = obs.route
@@ -563,23 +568,9 @@ class TrafficModel:
         branch can act on it."""
         contingent = plans.ndim == 4
         m, h = plans.shape[0], plans.shape[-2]
-        peds = self.pedestrian_paths(particles, h) if self.n_sites else None
-        s = self._slots(particles)  # (P, S, C)
-        live = np.flatnonzero((s[..., VALID] > 0.0).any(axis=0))  # only the slots some particle holds
-        s = s[:, live]
-        valid = s[..., VALID] > 0.0
-        preds = None
-        if np.any(valid):
-            braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
-            preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
-                                 s[..., UHD], s[..., UK], h, s[..., UTURN], s[..., UBEND])  # (P, S, H) x, y, vx, vy, heading
-            *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
-            heading = float(self.frame.to_world(particles[0, X], 0.0)[2])  # [rad] the route's at the ego
-            *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h, heading)
-            preds = tuple(paths)
+        peds, s, valid, preds, sight = self.user_paths(particles, h, contingent)
         obs = groups = applied = None
         if contingent:  # (M, P, H): each particle drives its own branch
-            sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
             branch_of = np.minimum(np.arange(particles.shape[0]), plans.shape[1] - 1)
             ss, vss, ass, rs, vrs, applied, obs, groups = self.branched_paths(particles, plans, branch_of, peds, sight)
             lateral = applied[..., 1]
@@ -611,6 +602,45 @@ class TrafficModel:
         if obs is not None:
             return Rollout(log_preference=log_pref, observations=obs)
         return Rollout(log_preference=log_pref, epistemic=np.zeros((m, h)))
+
+    def user_paths(self, particles: np.ndarray, h: int, contingent: bool):
+        """What a rollout needs that no plan changes: the pedestrians' paths at the sites
+        (:meth:`pedestrian_paths`, None without sites), the live slots (P, S', C) and their
+        validity (P, S'), the road users' predicted paths ``preds`` (x, y, vx, vy, heading, each
+        (P, S', H); None with no user in the belief) with the standing and going-on copies
+        (:meth:`pedestrians_may_stop`, :meth:`vehicles_may_go_on`), and for contingency policies
+        what the driver would see of the hidden cars (:meth:`phantom_sight`).
+
+        Worked out once per decision: the planner scores every CEM iteration against the same
+        particles, so the result is kept for the particles (compared by value) and horizon it
+        was made for, until the next observation (:meth:`condition`) changes what they mean."""
+        key = self._paths_key
+        if (key is not None and key[0] == self._epoch and key[1] == h and key[2].shape == particles.shape
+                and np.array_equal(key[2], particles)):
+            peds, s, valid, preds, sight = self._paths
+            if contingent and sight is False:  # first asked for by a contingency policy
+                sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
+                self._paths = (peds, s, valid, preds, sight)
+            return peds, s, valid, preds, sight
+        peds = self.pedestrian_paths(particles, h) if self.n_sites else None
+        s = self._slots(particles)  # (P, S, C)
+        live = np.flatnonzero((s[..., VALID] > 0.0).any(axis=0))  # only the slots some particle holds
+        s = s[:, live]
+        valid = s[..., VALID] > 0.0
+        preds = None
+        if np.any(valid):
+            braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
+            preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
+                                 s[..., UHD], s[..., UK], h, s[..., UTURN], s[..., UBEND])  # (P, S, H) x, y, vx, vy, heading
+            *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)
+            heading = float(self.frame.to_world(particles[0, X], 0.0)[2])  # [rad] the route's at the ego
+            *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h, heading)
+            preds = tuple(paths)
+        sight = False  # not worked out yet (open loop needs none)
+        if contingent:
+            sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
+        self._paths_key, self._paths = (self._epoch, h, particles.copy()), (peds, s, valid, preds, sight)
+        return peds, s, valid, preds, sight
 
     @staticmethod
     def pedestrians_may_stop(ux, uy, uvx, uvy, uh, slots, valid):
@@ -794,6 +824,10 @@ class TrafficModel:
             vy_prev = np.concatenate([np.full((plans.shape[0], 1), ego[VY]), vy[:, :-1]], axis=1)
             y = ego[Y] + np.cumsum(0.5 * (vy_prev + vy) * dt, axis=1)
             return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
+        if self.compiled:  # the compiled twin (traffic_kernel)
+            vy, y = ego_paths_lateral(np.ascontiguousarray(vx), float(ego[VY]), float(ego[Y]),
+                                      np.ascontiguousarray(plans[..., 1], dtype=float), dt, float(self.crab))
+            return x[:, None], vx[:, None], ax[:, None], y[:, None], vy[:, None]
         vy, y = np.empty_like(vx), np.empty_like(vx)
         v_prev, y_prev = np.full(plans.shape[0], float(ego[VY])), np.full(plans.shape[0], float(ego[Y]))
         for t in range(plans.shape[1]):
@@ -912,8 +946,8 @@ class TrafficModel:
             if not group.any():
                 continue
             take = (slice(None), group) if per_particle else (slice(0, 1), group)
-            parts.append(self._pair_terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take],
-                                          valid[take]))
+            terms = self._pair_terms_compiled if self.compiled else self._pair_terms
+            parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take]))
         hit, impact, depth, gap = parts[0]
         for q in parts[1:]:  # (M, 1, H) with (M, P, H): broadcast
             hit, impact, depth, gap = hit | q[0], np.maximum(impact, q[1]), np.maximum(depth, q[2]), np.minimum(gap, q[3])
@@ -925,6 +959,16 @@ class TrafficModel:
         headway = np.maximum(gap, 0.0) / np.maximum(forward, 0.1)
         short = np.maximum(self.time_headway - headway, 0.0)
         return collision - INTRUSION * depth**2 - 0.5 * (short / self.headway_std) ** 2
+
+    @staticmethod
+    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid):
+        """:meth:`_pair_terms` by its compiled twin :func:`traffic_kernel.pair_terms`."""
+        shape = np.broadcast_shapes(*(np.shape(e) for e in ego))  # (M, Pe, H)
+        xs, ys, hs, evx, evy = (np.ascontiguousarray(np.broadcast_to(e, shape), dtype=float) for e in ego)
+        users = (np.ascontiguousarray(a, dtype=float) for a in (ux, uy, uvx, uvy, uh))
+        return pair_terms(xs, ys, hs, evx, evy, *users, np.ascontiguousarray(slots[..., ULEN]),
+                          np.ascontiguousarray(slots[..., UWID]), np.ascontiguousarray(valid), bool(np.all(hs == 0.0)),
+                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN)
 
     @staticmethod
     def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid):

@@ -155,15 +155,18 @@ TRAFFIC = ("traffic/highway.toml", ["world.env_config={lanes_count=4, vehicles_c
 
 
 TRAFFIC_ROUTES = ("traffic/roundabout.toml", "traffic/intersection.toml")  # the lane-frame worlds, timed as variants
+# SUMO's traffic round the ego (issue 14): the netgenerate grid with persons, lights and turns, its first 30 s
+TRAFFIC_SUMO = ("traffic/grid_sumo.toml", ["duration=30.0"])
 
 
-def _traffic_decisions(scenario) -> tuple[np.ndarray, list, list]:
-    """Every decision of one seed-0 episode timed [ms], with the road users tracked and in view at each."""
+def _traffic_decisions(scenario) -> tuple[np.ndarray, list, list, np.ndarray]:
+    """Every decision of one seed-0 episode timed [ms], with the road users tracked and in view at
+    each, and every world step timed [ms] (the simulator's step and the world's sensing)."""
     world = make_world(scenario)
     agent = ActiveInferenceAgent(make_model(scenario), agent_config(scenario), 0)
     obs = world.reset(0)
     agent.reset(obs)
-    times, users, in_view = [], [], []
+    times, users, in_view, steps = [], [], [], []
     try:
         for step in range(scenario.steps + 1):
             start = time.perf_counter()
@@ -172,10 +175,12 @@ def _traffic_decisions(scenario) -> tuple[np.ndarray, list, list]:
             users.append(diag.belief.get("road_users", 0.0))
             in_view.append(len(obs.road_users))
             if step < scenario.steps:
+                start = time.perf_counter()
                 obs = world.step(action)
+                steps.append(time.perf_counter() - start)
     finally:
         world.close()
-    return np.array(times) * 1e3, users, in_view
+    return np.array(times) * 1e3, users, in_view, np.array(steps) * 1e3
 
 
 def traffic_bench() -> dict:
@@ -184,7 +189,7 @@ def traffic_bench() -> dict:
     frames of roundabout-v0 and intersection-v0 at their defaults."""
     filename, overrides = TRAFFIC
     scenario = load_scenario(scenarios_dir() / filename, overrides)
-    ms, users, in_view = _traffic_decisions(scenario)
+    ms, users, in_view, _ = _traffic_decisions(scenario)
     ten = ms[np.array(in_view) >= 10]
     cfg = agent_config(scenario)
     steps = cfg.cem.plans * cfg.planning_particles * cfg.cem.horizon * cfg.cem.iterations
@@ -198,13 +203,20 @@ def traffic_bench() -> dict:
             "rolled_out_particles": 2,
             "sizes": {"plans": cfg.cem.plans, "planning_particles": cfg.planning_particles, "horizon": cfg.cem.horizon,
                       "iterations": cfg.cem.iterations, "belief_particles": cfg.belief_particles},
-            "variants": {Path(f).stem: _variant(load_scenario(scenarios_dir() / f)) for f in TRAFFIC_ROUTES}}
+            "variants": {**{Path(f).stem: _variant(load_scenario(scenarios_dir() / f)) for f in TRAFFIC_ROUTES},
+                         Path(TRAFFIC_SUMO[0]).stem: _variant(load_scenario(scenarios_dir() / TRAFFIC_SUMO[0],
+                                                                           TRAFFIC_SUMO[1]))}}
 
 
 def _variant(scenario) -> dict:
-    ms, _, in_view = _traffic_decisions(scenario)
+    """A traffic world's decisions (all, and those with 10 or more road users in view) and world steps [ms]."""
+    ms, _, in_view, steps = _traffic_decisions(scenario)
+    ten = ms[np.array(in_view) >= 10]
     return {"median_ms": round(float(np.median(ms)), 3), "p90_ms": round(float(np.percentile(ms, 90)), 3),
-            "road_users_in_view_median": float(np.median(in_view)), "rolled_out_particles": 2}
+            "median_ms_with_10_in_view": round(float(np.median(ten)), 3) if ten.size else None,
+            "decisions_with_10_in_view": int(ten.size), "road_users_in_view_median": float(np.median(in_view)),
+            "world_step_median_ms": round(float(np.median(steps)), 3), "world_step_p90_ms": round(float(np.percentile(steps, 90)), 3),
+            "rolled_out_particles": 2}
 
 
 def batch_throughput(workers: int, seeds: int = 6) -> dict:

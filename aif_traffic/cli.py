@@ -334,6 +334,11 @@ def cmd_bench(args) -> int:
         for name, v in r["variants"].items():
             print(f"    {name:>14}: median {v['median_ms']:8.1f} ms, p90 {v['p90_ms']:8.1f} ms, "
                   f"{v['rolled_out_particles']} particles rolled out")
+            if "world_step_median_ms" in v:  # a traffic world: the decisions in traffic, and the world's own step
+                ten = v["median_ms_with_10_in_view"]
+                print(f"    {'':>14}  >= 10 in view: median {'-' if ten is None else f'{ten:.1f}'} ms over "
+                      f"{v['decisions_with_10_in_view']} decisions; world step median {v['world_step_median_ms']:.1f} ms, "
+                      f"p90 {v['world_step_p90_ms']:.1f} ms")
     for name, v in result.get("throughput", {}).items():
         print(f"batch throughput, {name.replace('_', ' ')}: {v['runs']} Scenario 1 runs (10 s) in {v['seconds']:.1f} s = "
               f"{v['runs_per_minute']:.0f} runs per minute")

@@ -25,8 +25,12 @@ nets and the hand-written bus-stop junction) and seed, one full run, and per run
 - ``red_lights``: steps in which the ego's front crossed the stop line of a red light;
 - decision and SUMO step time medians [ms] (under whatever load the machine has).
 
-The check passes for a run with no error, reached, offset <= 0.5 m, no collision of either kind
-and no red light.
+The check passes (``ok``) for a run with no error, reached, offset <= 0.5 m, no collision of either
+kind and no red light.  ``ego_ok`` sets SUMO's own collisions aside: it passes with every other
+criterion, no collision involving the ego in either check, and no more collisions among SUMO's
+road users than the larger of the two controls has (SUMO's junction model lets its cars and
+persons collide on some nets with no ego at all; the collision settings are the worlds', so those
+in a junction are reported as they are in ours).  Collisions are counted per step they are listed.
 
     .venv/bin/python benchmarks/sumo_nets.py                    # seeds 0-4, markdown table
     .venv/bin/python benchmarks/sumo_nets.py --seeds 2 --only spider_sumo
@@ -79,8 +83,17 @@ class Run:
 
     @property
     def ok(self) -> bool:
+        return self.ego_ok and self.sumo_collisions == 0
+
+    @property
+    def ego_ok(self) -> bool:
+        """The check with SUMO's own collisions set aside: every other criterion, no collision
+        involving the ego (our latch, SUMO's list naming it), and no more collisions among SUMO's
+        own road users than the larger control has (none where the controls did not run)."""
+        others = self.sumo_collisions - self.sumo_collisions_ego
         return (not self.error and self.reached and self.offset <= TOLERANCE and not self.collision
-                and self.sumo_collisions == 0 and self.red_lights == 0)
+                and self.sumo_collisions_ego == 0 and others <= max(self.sumo_alone, self.sumo_plain_ego, 0)
+                and self.red_lights == 0)
 
 
 def control_collisions(config: Path, seed: int, seconds: float, ego: dict | None) -> int:
@@ -180,11 +193,11 @@ def run_path(path: Path, seed: int, controls: bool = True) -> Run:
 
 
 def table(runs: list[Run]) -> str:
-    head = ("| world | seed | ok | reached (front to end, m) | max lane offset (m) at s, lane | lane-change steps "
+    head = ("| world | seed | ok (SUMO's own aside) | reached (front to end, m) | max lane offset (m) at s, lane | lane-change steps "
             "| collision | SUMO collisions (ego) | SUMO alone / plain ego | red lights | decision / SUMO step ms | error |")
     rows = [head, "|" + "---|" * 12]
     for r in runs:
-        rows.append(f"| {r.world} | {r.seed} | {'yes' if r.ok else 'NO'} | {'yes' if r.reached else 'no'} ({r.end_gap:.1f}) "
+        rows.append(f"| {r.world} | {r.seed} | {'yes' if r.ok else 'NO'} ({'yes' if r.ego_ok else 'NO'}) | {'yes' if r.reached else 'no'} ({r.end_gap:.1f}) "
                     f"| {r.offset:.2f} at {r.offset_s:.0f}, {r.offset_lane} | {r.changing} "
                     f"| {'yes (' + r.collided_with + ')' if r.collision else 'no'} | {r.sumo_collisions} ({r.sumo_collisions_ego}) "
                     f"| {r.sumo_alone} / {r.sumo_plain_ego} "
@@ -200,7 +213,7 @@ def main() -> None:
     parser.add_argument("--no-controls", action="store_true", help="skip the control runs of SUMO without the ego's driver")
     args = parser.parse_args()
     runs = [run_one(name, seed, not args.no_controls) for name in args.only for seed in range(args.seeds)]
-    print(json.dumps([asdict(r) | {"ok": r.ok} for r in runs], indent=1) if args.json else table(runs))
+    print(json.dumps([asdict(r) | {"ok": r.ok, "ego_ok": r.ego_ok} for r in runs], indent=1) if args.json else table(runs))
 
 
 if __name__ == "__main__":

@@ -101,7 +101,9 @@ def test_bench_json_reports_latency_per_model():
     assert occ["particle_steps"] == 128 * 128 * 20 * 5
     assert set(occ["variants"]) == {"kde", "exact"}
     assert set(result["timesharing"]["variants"]) == {"gaussian", "kde"}
-    assert set(result["traffic"]["variants"]) == {"roundabout", "intersection"}
+    assert set(result["traffic"]["variants"]) == {"roundabout", "intersection", "grid_sumo"}
+    sumo = result["traffic"]["variants"]["grid_sumo"]
+    assert sumo["decisions_with_10_in_view"] > 0 and sumo["world_step_median_ms"] > 0.0
     assert result["machine"]["threads"]["OMP_NUM_THREADS"] == "1"
 
 

@@ -59,13 +59,19 @@ def update_fronts(previous: np.ndarray | None, approaches: tuple[Approach, ...],
     rows: list[list[float]] = []
     room = seen.copy()  # a hidden car's centre keeps half a car's length and a gap from a seen body
     room[:, 2:4] += 2.0 * ROOM
-    for j, (a, sight) in enumerate(zip(approaches, visible)):
+    if not approaches:
+        return fronts, np.zeros((0, 6))
+    # every approach's points against the seen bodies at once, then split per approach
+    cuts = np.cumsum([a.points.shape[0] for a in approaches])[:-1]
+    taken_all = geometry.points_in_boxes(np.concatenate([a.points for a in approaches]), room)  # (sum n, S)
+    turn_all = np.abs((seen[None, :, 4] - np.concatenate([a.heading for a in approaches])[:, None] + np.pi)
+                      % (2.0 * np.pi) - np.pi)
+    free_all = ~taken_all.any(axis=-1)
+    same_way_all = np.any(taken_all & (turn_all < SAME_WAY), axis=-1)  # a seen road user driving along the approach there
+    for j, (a, sight, free, same_way) in enumerate(zip(approaches, visible, np.split(free_all, cuts),
+                                                       np.split(same_way_all, cuts))):
         limit = a.speed_limit if np.isfinite(a.speed_limit) else default_speed  # the fastest a hidden car comes
         moved = 0.0 if previous is None or previous.shape[0] != len(approaches) else max(previous[j] - limit * dt, 0.0)
-        taken = geometry.points_in_boxes(a.points, room)  # (n, S)
-        free = ~taken.any(axis=-1)
-        turn = np.abs((seen[None, :, 4] - a.heading[:, None] + np.pi) % (2.0 * np.pi) - np.pi)
-        same_way = np.any(taken & (turn < SAME_WAY), axis=-1)  # a seen road user driving along the approach there
         out_of_sight = np.flatnonzero(~sight & free & (a.distance >= moved - 1e-9))
         if not out_of_sight.size:  # in sight all along from the front: known empty to the traced end
             fronts[j] = float(a.distance[-1])

@@ -93,7 +93,7 @@ from aif_traffic.models.hidden_traffic import POSITIONS, update_fronts
 from aif_traffic.models.occlusion import PEDESTRIAN_SIZE, OcclusionModel
 from aif_traffic.models.occlusion_kernel import box_constants
 from aif_traffic.models.stop_lines import must_stop
-from aif_traffic.models.traffic_kernel import ego_paths_lateral, pair_terms, site_paths
+from aif_traffic.models.traffic_kernel import ego_paths_lateral, pair_terms, phantom_paths, site_paths
 from aif_traffic.records import LANE_AHEAD_STEP, Action, Observation, RoadUser
 from aif_traffic.route import RouteFrame
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
@@ -696,7 +696,7 @@ class TrafficModel:
         there (:meth:`site_observation`, and :meth:`phantom_observation` of the hidden cars of
         ``sight``, :meth:`phantom_sight`); on a straight road (the identity frame) with sites, no
         hidden car and ``planner.compiled`` the fused loop :func:`traffic_kernel.site_paths` does the
-        same.  Returns s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied
+        same, and without sites but with hidden cars, in any frame, :func:`traffic_kernel.phantom_paths`.  Returns s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied
         (M, P, H, 2), the observations (M, P, H, 3K + 3J) and the groups (M, P, H) int."""
         m, _, h, _ = tree.shape
         p = particles.shape[0]
@@ -708,6 +708,14 @@ class TrafficModel:
                 float(e[X]), float(e[VX]), float(e[Y]), float(e[VY]), np.ascontiguousarray(tree, dtype=float),
                 branch_of, self.dt, np.ascontiguousarray(targets), present, float(self.null), self._box_frame)
             return xs, vxs, axs, ys, vys, applied, obs, groups
+        if self.compiled and peds is None and sight is not None:  # the compiled twin (traffic_kernel.phantom_paths)
+            targets, holds, boxes = sight
+            f = self.frame
+            return phantom_paths(float(e[X]), float(e[VX]), float(e[Y]), float(e[VY]), np.ascontiguousarray(tree, dtype=float),
+                                 branch_of, self.dt, 0.0 if self.crab is None else float(self.crab), bool(f.identity),
+                                 *(np.ascontiguousarray(a, dtype=float) for a in (f.s, f.x, f.y, f.heading, targets)),
+                                 np.ascontiguousarray(holds), np.ascontiguousarray(boxes, dtype=float),
+                                 np.ascontiguousarray(self.walls, dtype=float).reshape(-1, 4), float(self.null))
         s, vs, r, vr = (np.full((m, p), e[c]) for c in (X, VX, Y, VY))
         ss, vss, ass, rs, vrs = (np.empty((m, p, h)) for _ in range(5))
         applied = np.empty((m, p, h, 2))

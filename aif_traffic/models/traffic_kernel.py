@@ -192,3 +192,163 @@ def ego_paths_lateral(vx, vy0, y0, lateral, dt, crab):
             vy[m, t], y[m, t] = v, y_prev
             v_prev = v
     return vy, y
+
+
+@kernel
+def interp(x, xp, fp):
+    """Compiled scalar twin of ``np.interp(x, xp, fp)`` for x within [xp[0], xp[-1]] and xp
+    strictly increasing, as numpy computes it: fp[j] where x is xp[j], else slope (x - xp[j]) +
+    fp[j] on the segment xp[j] <= x < xp[j + 1]."""
+    n = xp.shape[0]
+    if x >= xp[n - 1]:
+        return fp[n - 1]
+    lo, hi = 0, n - 1  # xp[lo] <= x < xp[hi]
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xp[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    if xp[lo] == x:
+        return fp[lo]
+    slope = (fp[lo + 1] - fp[lo]) / (xp[lo + 1] - xp[lo])
+    out = slope * (x - xp[lo]) + fp[lo]
+    if np.isnan(out):
+        out = slope * (x - xp[lo + 1]) + fp[lo + 1]
+        if np.isnan(out) and fp[lo] == fp[lo + 1]:
+            out = fp[lo]
+    return out
+
+
+@kernel
+def to_world(s, r, identity, frame_s, frame_x, frame_y, frame_h):
+    """Compiled scalar twin of :meth:`RouteFrame.to_world`: road-frame x, y of the lane-frame point
+    (s, r) [m]; the frame's centre line sampled at arc lengths frame_s with points frame_x,
+    frame_y and headings frame_h (beyond its ends along the end tangents)."""
+    if identity:
+        return s, r
+    sc = min(max(s, frame_s[0]), frame_s[frame_s.shape[0] - 1])
+    x, y, h = interp(sc, frame_s, frame_x), interp(sc, frame_s, frame_y), interp(sc, frame_s, frame_h)
+    over = s - sc
+    x, y = x + over * np.cos(h), y + over * np.sin(h)
+    return x - r * np.sin(h), y + r * np.cos(h)
+
+
+@kernel
+def segment_crosses_box(ax, ay, bx, by, box):
+    """Compiled scalar twin of :func:`geometry.segments_cross_boxes` for one segment a->b [m] and
+    one box (5,) [x, y, length, width, heading]: Liang-Barsky in the box's frame."""
+    c, s = np.cos(box[4]), np.sin(box[4])
+    dx0, dy0, dx1, dy1 = ax - box[0], ay - box[1], bx - box[0], by - box[1]
+    a0, a1 = dx0 * c + dy0 * s, -dx0 * s + dy0 * c
+    b0, b1 = dx1 * c + dy1 * s, -dx1 * s + dy1 * c
+    t_enter, t_exit, inside = 0.0, 1.0, True
+    for axis in range(2):
+        pa = a0 if axis == 0 else a1
+        da = (b0 - a0) if axis == 0 else (b1 - a1)
+        h = box[2 + axis] / 2.0
+        if abs(da) < _PARALLEL_EPS:
+            inside = inside and abs(pa) < h
+        else:
+            t1, t2 = (-h - pa) / da, (h - pa) / da
+            t_enter = max(t_enter, min(t1, t2))
+            t_exit = min(t_exit, max(t1, t2))
+    return inside and t_enter < t_exit
+
+
+@kernel
+def segment_crosses_wall(ax, ay, bx, by, wall):
+    """Compiled scalar twin of :func:`geometry.segments_cross_walls` for one segment a->b [m] and
+    one wall (4,) [x0, y0, x1, y1]: a crossing strictly inside the segment, within the wall."""
+    d0, d1 = bx - ax, by - ay
+    e0, e1 = wall[2] - wall[0], wall[3] - wall[1]
+    rel0, rel1 = wall[0] - ax, wall[1] - ay
+    denom = d0 * e1 - d1 * e0
+    if not abs(denom) > _PARALLEL_EPS:
+        return False
+    t = (rel0 * e1 - rel1 * e0) / denom
+    u = (rel0 * d1 - rel1 * d0) / denom
+    return t > 0.0 and t < 1.0 and u >= 0.0 and u <= 1.0
+
+
+@kernel
+def phantom_paths(s0, vs0, r0, vr0, plans, branch_of, dt, crab, identity, frame_s, frame_x, frame_y, frame_h,
+                  targets, holds, boxes, walls, null):
+    """:meth:`TrafficModel.branched_paths` where the observations are the hidden cars' alone
+    (:meth:`TrafficModel.phantom_observation`; no pedestrian sites), in any lane frame, operation
+    for operation.
+
+    s0, vs0, r0, vr0: the ego in the lane frame (floats); plans (M, B, H, 2); branch_of (P,);
+    crab: SUMO's car kinematics (:func:`kinematics.step_car_mass`) when > 0, else the point mass;
+    identity and frame_*: the route frame (:func:`to_world`); targets (J, H, 2) [m] where each
+    hidden car would be; holds (P, J) which particles have it; boxes (H, S', 5) the seen bodies
+    that hide it; walls (W, 4) [m] the walls the driver knows; null: the placeholder of an unseen
+    position.  Returns s, vs, as (realised), r, vr (M, P, H), the actions applied (M, P, H, 2),
+    the observations (M, P, H, 3J) and the groups (M, P, H).
+    """
+    m_plans, horizon = plans.shape[0], plans.shape[2]
+    n_part, n_cars, n_boxes, n_walls = branch_of.shape[0], targets.shape[0], boxes.shape[1], walls.shape[0]
+    shape = (m_plans, n_part, horizon)
+    ss, vss, ass, rs, vrs = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
+    applied = np.empty((m_plans, n_part, horizon, 2))
+    obs = np.empty((m_plans, n_part, horizon, 3 * n_cars))
+    groups = np.zeros(shape, dtype=np.int64)
+    s, vs, r, vr = np.full((m_plans, n_part), s0), np.full((m_plans, n_part), vs0), np.full((m_plans, n_part), r0), \
+        np.full((m_plans, n_part), vr0)
+    xw, yw = np.empty((m_plans, n_part)), np.empty((m_plans, n_part))
+    rep = np.zeros((m_plans, n_part), dtype=np.int64)
+    new_rep = np.zeros(n_part, dtype=np.int64)
+    near = np.zeros(n_walls, dtype=np.bool_)
+    for t in range(horizon):
+        for m in range(m_plans):
+            for p in range(n_part):
+                groups[m, p, t] = rep[m, p]
+                branch = branch_of[rep[m, p]]
+                ax_cmd, ay_cmd = plans[m, branch, t, 0], plans[m, branch, t, 1]
+                applied[m, p, t, 0], applied[m, p, t, 1] = ax_cmd, ay_cmd
+                vx_new = max(vs[m, p] + ax_cmd * dt, 0.0)  # step_point_mass / step_car_mass
+                ax_eff = (vx_new - vs[m, p]) / dt
+                vy_free = vr[m, p] + ay_cmd * dt
+                if crab > 0.0:
+                    limit = crab * vx_new
+                    vy_new = min(max(vy_free, -limit), limit)
+                else:
+                    vy_new = vy_free
+                s_new = s[m, p] + 0.5 * (vs[m, p] + vx_new) * dt
+                r_new = r[m, p] + 0.5 * (vr[m, p] + vy_new) * dt
+                s[m, p], vs[m, p], r[m, p], vr[m, p] = s_new, vx_new, r_new, vy_new
+                ss[m, p, t], vss[m, p, t], ass[m, p, t], rs[m, p, t], vrs[m, p, t] = s_new, vx_new, ax_eff, r_new, vy_new
+                xw[m, p], yw[m, p] = to_world(s_new, r_new, identity, frame_s, frame_x, frame_y, frame_h)
+        if n_walls:  # the walls within the box round every eye and target at this step
+            x_lo, x_hi, y_lo, y_hi = np.inf, -np.inf, np.inf, -np.inf
+            for m in range(m_plans):
+                for p in range(n_part):
+                    x_lo, x_hi = min(x_lo, xw[m, p]), max(x_hi, xw[m, p])
+                    y_lo, y_hi = min(y_lo, yw[m, p]), max(y_hi, yw[m, p])
+            for j in range(n_cars):
+                x_lo, x_hi = min(x_lo, targets[j, t, 0]), max(x_hi, targets[j, t, 0])
+                y_lo, y_hi = min(y_lo, targets[j, t, 1]), max(y_hi, targets[j, t, 1])
+            for w in range(n_walls):
+                near[w] = (max(walls[w, 0], walls[w, 2]) >= x_lo and min(walls[w, 0], walls[w, 2]) <= x_hi
+                           and max(walls[w, 1], walls[w, 3]) >= y_lo and min(walls[w, 1], walls[w, 3]) <= y_hi)
+        for m in range(m_plans):
+            for p in range(n_part):
+                ex, ey = xw[m, p], yw[m, p]
+                for j in range(n_cars):
+                    tx, ty = targets[j, t, 0], targets[j, t, 1]
+                    visible = True
+                    for b in range(n_boxes):
+                        if segment_crosses_box(ex, ey, tx, ty, boxes[t, b]):
+                            visible = False
+                            break
+                    if visible:
+                        for w in range(n_walls):
+                            if near[w] and segment_crosses_wall(ex, ey, tx, ty, walls[w]):
+                                visible = False
+                                break
+                    seen = visible and holds[p, j]
+                    obs[m, p, t, 3 * j] = 1.0 if visible else 0.0
+                    obs[m, p, t, 3 * j + 1] = tx if seen else null
+                    obs[m, p, t, 3 * j + 2] = ty if seen else null
+            group_paths(rep[m], obs[m, :, t], new_rep)  # split groups whose members saw different things
+    return ss, vss, ass, rs, vrs, applied, obs, groups

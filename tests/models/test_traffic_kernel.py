@@ -182,3 +182,34 @@ def test_the_compiled_driver_decides_as_the_numpy_driver_on_a_curved_sumo_route(
     assert decided[0] == decided[1]
     if p_hidden == 0.0:
         assert decided[0][0] < 0.0  # it slows behind the braking car
+
+
+@pytest.mark.parametrize("kinematics", ["car", "point"])
+def test_compiled_phantom_paths_match_the_numpy_reference(kinematics):
+    """The contingency rollout over a hidden car on a cross street, on a curved route with walls
+    and seen bodies in the way: the compiled loop gives the numpy one's paths, observations and
+    groups exactly."""
+    scenario = dataclasses.replace(SCENARIO, belief=dataclasses.replace(SCENARIO.belief, p_hidden_vehicle=0.3))
+    agent = make_agent(scenario, 0)
+    model = agent.model
+    model.crab = CRAB if kinematics == "car" else None
+    obs = observe(SCENE, blind=True)
+    agent.reset(obs)
+    particles, _ = agent.planning_particles()
+    assert model.hypotheses(particles).shape[1] == 1
+    street = cross_street()
+    corner = street.points[3]  # a wall across the street's lane 6 m upstream of the route, and one far away
+    model.walls = np.array([[corner[0] - 3.0, corner[1], corner[0] + 3.0, corner[1]], [500.0, 500.0, 510.0, 500.0]])
+    peds, _, _, _, sight = model.user_paths(particles, 20, True)
+    assert peds is None and sight is not None
+    tree = np.random.default_rng(2).normal(0.0, 2.0, (40, 2, 20, 2))
+    branch_of = np.minimum(np.arange(particles.shape[0]), 1)
+    compiled = model.branched_paths(particles, tree, branch_of, None, sight)
+    model.compiled = False
+    reference = model.branched_paths(particles, tree, branch_of, None, sight)
+    for a, b in zip(reference, compiled):
+        assert a.shape == b.shape
+        np.testing.assert_array_equal(b, a)
+    seen = reference[6][..., 0]
+    assert seen.any() and not seen.all()  # the hidden car comes into sight on some paths, not on others
+    assert (reference[7][:, :, -1] != 0).any()  # and the groups split

@@ -285,11 +285,23 @@ def cmd_validate(args) -> int:
     for path in args.scenarios:
         s = load_scenario(path, args.set)
         backend = args.backend or s.world.backend
-        for warning in check_world(s, backend):  # SUMO: the configuration's files and the route on the net
+        checked = check_world(s, backend)  # SUMO: the configuration's files and the route on the net
+        for warning in checked.warnings:
             sys.stderr.write(f"aif-traffic: warning: {_one_line(warning)}\n")
         print(f"ok {path} ({s.name}: model {s.model}, {backend}, {s.duration} s, {len(s.world.occluders)} occluders, "
-              f"{len(s.world.pedestrian_sites)} sites)")
+              f"{_sites_text(checked)})")
     return 0
+
+
+def _sites_text(checked) -> str:
+    """"N sites" of a checked world; with ``pedestrian_sites = "from_crossings"`` also where the
+    world puts them (road frame [m]: (x, y), or (s, r) on a route's lane frame)."""
+    scenario = checked.scenario
+    sites = scenario.world.pedestrian_sites
+    if not scenario.world.pedestrian_sites_from_crossings:
+        return f"{len(sites)} sites"
+    at = ", ".join(f"({p.x:.1f}, {p.y:.1f})" for p in sites)
+    return f"{len(sites)} sites from the net's crossings at ({checked.axes[0]}, {checked.axes[1]}) = {at} m"
 
 
 def cmd_schema(args) -> int:

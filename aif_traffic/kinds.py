@@ -51,6 +51,7 @@ class ModelKind:
     env_normalized_id: str = ""  # gymnasium id of its normalised variant (actions in [-1, 1], a discrete gaze)
     env_normalized_entry_point: str = ""
     truth_columns: tuple[str, ...] = BASE_TRUTH  # the GroundTruth fields its CSV carries
+    sumo_truth_columns: tuple[str, ...] = ()  # the GroundTruth fields its SUMO world's CSV adds to those
 
     def load(self, part: str) -> Any:
         """The object behind one of the entry points (``kind.load("model")``)."""
@@ -60,6 +61,10 @@ class ModelKind:
     def dims(self, sites: int) -> tuple[int, int]:
         """(state_dim, observation_dim) of a scenario with ``sites`` pedestrian sites."""
         return self.state_dims[0] + self.state_dims[1] * sites, self.observation_dims[0] + self.observation_dims[1] * sites
+
+    def truth_columns_on(self, backend: str) -> tuple[str, ...]:
+        """The GroundTruth fields the CSV of a run on ``backend`` ("highway" | "sumo") carries."""
+        return self.truth_columns + (self.sumo_truth_columns if backend == "sumo" else ())
 
 
 OCCLUSION = ModelKind(
@@ -81,6 +86,7 @@ OCCLUSION = ModelKind(
     belief_panel=("p_pedestrian", "P(pedestrian)"),
     bench_scenario="occlusion_1c.toml",
     bench_estimators=("kde", "exact"),
+    sumo_truth_columns=("red_light",),  # SUMO's routes have traffic lights; highway-env's road has none
 )
 
 TIMESHARING = ModelKind(

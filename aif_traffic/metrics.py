@@ -25,13 +25,19 @@ def _first_contact_speed(rows: list[dict]) -> float:
     return math.nan
 
 
+def red_lights(rows: list[dict]) -> int:
+    """The steps in which the ego's front crossed the stop line of a red light (the CSV's
+    ``red_light``; 0 for rows without the column)."""
+    return int(sum(1 for r in rows if r.get("red_light") is not None and float(r["red_light"]) > 0.5))
+
+
 def occlusion_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     """resolve_time (first t with every site observed), min_speed, max_left (max y), max_right
     (max -y), pass_time (ego beyond the last occluder's far end), conflict, lane_exit, collision
     (any contact of the ego's body with an occluder, a vehicle or a pedestrian), contact_speed
     (the ego's speed at the first contact [m/s], NaN without one), and min_ped_gap (smallest
     true distance between the ego's body and a pedestrian's body still in its path [m], 0 in
-    contact)."""
+    contact); on SUMO (rows with ``red_light``) also red_lights (:func:`red_lights`)."""
     col = lambda name: np.array([r[name] for r in rows], dtype=float)  # noqa: E731
     t = col("t")
     out = {
@@ -53,6 +59,8 @@ def occlusion_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     gaps = col("ped_gap")
     out["min_ped_gap"] = float(np.nanmin(gaps)) if np.any(np.isfinite(gaps)) else math.nan
     out["contact_speed"] = _first_contact_speed(rows)
+    if "red_light" in rows[0]:  # SUMO's routes have lights (highway-env's road has none: no column, no metric)
+        out["red_lights"] = red_lights(rows)
     return out
 
 
@@ -284,7 +292,7 @@ def traffic_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
         "progress": float(along[-1] - along[0]),
         "lane_changes": int(np.sum(np.abs(np.diff(centre)) > 0.5 * scenario.world.lane_width)),
         "lane_exit": bool(np.any(col("lane_exit") > 0.5)),
-        "red_lights": int(np.sum(col("red_light") > 0.5)) if "red_light" in rows[0] else 0,
+        "red_lights": red_lights(rows),
         "min_speed": float(np.min(speed)),
         "conflict": bool(np.any(col("conflict") > 0.5)),
     }

@@ -25,18 +25,21 @@ BASE_COLUMNS = [
 ]
 
 
-def columns_for(scenario: Scenario) -> list[str]:
-    """The CSV header of a scenario: the fixed columns, per-site ones when there are several
-    sites, ``ped_gap`` (the true shortest distance between the ego's body and the body of the
-    nearest pedestrian still in its path [m]), ``collision`` (1 from the first contact of the
-    ego's body with anything solid in the true world, pedestrians included), ``y_mean`` (the
-    belief's mean lateral position, next to ``y_std``) and ``contact_speed`` (the ego's speed at
-    that first contact [m/s], empty before it and without one)."""
+def columns_for(scenario: Scenario, backend: str | None = None) -> list[str]:
+    """The CSV header of a scenario on ``backend`` (default: its ``world.backend``): the fixed
+    columns, per-site ones when there are several sites, ``ped_gap`` (the true shortest distance
+    between the ego's body and the body of the nearest pedestrian still in its path [m]),
+    ``collision`` (1 from the first contact of the ego's body with anything solid in the true
+    world, pedestrians included), ``y_mean`` (the belief's mean lateral position, next to
+    ``y_std``), ``contact_speed`` (the ego's speed at that first contact [m/s], empty before it
+    and without one) and the kind's own truth columns on that backend
+    (:meth:`~aif_traffic.kinds.ModelKind.truth_columns_on`: e.g. ``lead_gap``, ``red_light``)."""
     cols = list(BASE_COLUMNS)
     n = len(scenario.world.pedestrian_sites)
     if n > 1:
         cols += [f"ped_observed_{k}" for k in range(n)] + [f"p_pedestrian_{k}" for k in range(n)]
-    extra = [c for c in kind_of(scenario.model).truth_columns if c not in BASE_TRUTH]  # e.g. lead_gap, lead_speed
+    truth = kind_of(scenario.model).truth_columns_on(backend or scenario.world.backend)
+    extra = [c for c in truth if c not in BASE_TRUTH]
     return cols + ["ped_gap", "collision", "y_mean", "contact_speed"] + extra
 
 
@@ -119,12 +122,13 @@ class Trajectory:
 TRUTH_COLUMNS = BASE_TRUTH  # the CSV's true-world columns every kind has (a kind may add more)
 
 
-def _row(step: int, obs: Observation, diag, truth: GroundTruth, n_sites: int, scenario_model: str) -> dict[str, Any]:
-    """One CSV row: the true world (kinematics, events), what the driver saw of the sites, its
-    belief and the selected policy's values."""
+def _row(step: int, obs: Observation, diag, truth: GroundTruth, n_sites: int,
+         truth_columns: tuple[str, ...]) -> dict[str, Any]:
+    """One CSV row: the true world (kinematics, events: ``truth_columns`` of it), what the driver
+    saw of the sites, its belief and the selected policy's values."""
     row: dict[str, Any] = {"step": step, "t": obs.t}
     truth_row = truth.as_dict()
-    row.update({k: truth_row[k] for k in kind_of(scenario_model).truth_columns})
+    row.update({k: truth_row[k] for k in truth_columns})
     row.update({
         "ped_observed": bool(np.all(obs.ped_observed)) if n_sites else None,
         "p_pedestrian": diag.belief.get("p_pedestrian"), "y_std": diag.belief.get("y_std"),
@@ -152,7 +156,8 @@ def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario | None = 
     scenario = world.scenario if scenario is None else scenario
     seed = agent.seed if seed is None else seed
     n_sites = len(scenario.world.pedestrian_sites)
-    traj = Trajectory(scenario, seed, world.backend, columns_for(scenario), simulator=world.version())
+    traj = Trajectory(scenario, seed, world.backend, columns_for(scenario, world.backend), simulator=world.version())
+    truth_columns = kind_of(scenario.model).truth_columns_on(world.backend)
     obs = world.reset(seed)
     users = getattr(world, "road_users_truth", None)
     if users is not None:
@@ -167,7 +172,7 @@ def run_episode(world, agent: ActiveInferenceAgent, scenario: Scenario | None = 
         decide.append(time.perf_counter() - start)
         truth = world.ground_truth()
         check_step(step, obs.t, action, diag, truth)  # a NaN or inf stops the run, naming the step
-        traj.rows.append(_row(step, obs, diag, truth, n_sites, scenario.model))
+        traj.rows.append(_row(step, obs, diag, truth, n_sites, truth_columns))
         if users is not None:
             traj.road_users += road_user_rows(step, obs, users())
         if step < scenario.steps:

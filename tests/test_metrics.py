@@ -1,12 +1,15 @@
-"""Scenario 2 glance metrics: completed glances, and glances per stretch of a lane with sections."""
+"""Scenario 2 glance metrics: completed glances, and glances per stretch of a lane with sections;
+the red light runs of Scenario 1 on SUMO."""
 
 import math
 
 import numpy as np
 import pytest
 
-from aif_traffic.metrics import completed_glances, glance_durations, stretch_glances, timesharing_metrics
-from aif_traffic.scenario import scenario_from_dict
+from aif_traffic.metrics import (completed_glances, glance_durations, occlusion_metrics, stretch_glances,
+                                 timesharing_metrics, traffic_metrics)
+from aif_traffic.runner import columns_for
+from aif_traffic.scenario import load_scenario, scenario_from_dict
 
 
 def _scenario(sections):
@@ -65,3 +68,21 @@ def test_timesharing_metrics_add_stretches_only_with_sections():
         for metric in ("median_onroad_glance", "median_offroad_glance", "p85_offroad_glance", "eyes_off_road",
                        "mean_speed", "sdlp", "lane_exits"):
             assert f"{name}_{metric}" in both
+
+
+def test_occlusion_runs_on_sumo_count_red_lights_and_highway_runs_keep_their_columns(scenarios_dir):
+    """Scenario 1's CSV has ``red_light`` on SUMO only (highway-env's road has no lights: sims
+    1a-1d keep their header), and its metrics count the rows with it as the traffic model's do."""
+    sim_1a = load_scenario(scenarios_dir / "occlusion_1a.toml")
+    assert "red_light" not in columns_for(sim_1a) and columns_for(sim_1a) == columns_for(sim_1a, "highway")
+    assert columns_for(sim_1a, "sumo") == columns_for(sim_1a) + ["red_light"]
+    assert columns_for(load_scenario(scenarios_dir / "traffic" / "highway.toml"))[-1] == "red_light"
+    rows = [{"t": 0.2 * k, "x": 2.0 * k, "y": 0.0, "speed": 10.0, "ped_observed": 0.0, "conflict": 0.0,
+             "lane_exit": 0.0, "collision": 0.0, "ped_gap": math.nan, "contact_speed": math.nan} for k in range(6)]
+    assert "red_lights" not in occlusion_metrics(rows, sim_1a)
+    ran = [dict(r, red_light=k in (2, 4)) for k, r in enumerate(rows)]
+    assert occlusion_metrics(ran, sim_1a)["red_lights"] == 2
+    assert occlusion_metrics([dict(r, red_light=False) for r in rows], sim_1a)["red_lights"] == 0
+    traffic = load_scenario(scenarios_dir / "traffic" / "highway.toml")
+    more = [dict(r, lead_gap=math.nan, lead_speed=math.nan, s=r["x"], lane_centre=0.0, collided_with="") for r in ran]
+    assert traffic_metrics(more, traffic)["red_lights"] == 2

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from aif_traffic.adapters.base import World
+from aif_traffic.adapters.base import World, WorldCheck
 from aif_traffic.scenario import Scenario, ScenarioError
 
 
@@ -35,14 +35,29 @@ def _sumo(scenario: Scenario, env=None, sumo_run=None) -> World:
 BACKENDS = {"highway": _highway, "sumo": _sumo}
 
 
-def check_world(scenario: Scenario, backend: str | None = None) -> list[str]:
-    """Check what the world of ``scenario`` on ``backend`` reads besides the scenario file, without
-    starting it (SUMO: the configuration's files and the ego's route against the network).
-    Raises :class:`ScenarioError` on the first problem; returns warnings, one line each."""
-    name = backend or scenario.world.backend
+def _check_backend(scenario: Scenario, name: str) -> None:
+    """The backend by name exists, and takes what the scenario reads from the simulation (with
+    ``--backend highway`` over a SUMO scenario: its sites from the net's crossings, its occluders
+    from SUMO's vehicles), in one line each."""
     if name not in BACKENDS:
         raise ScenarioError(scenario.source, "world.backend", "one of " + ", ".join(repr(b) for b in BACKENDS), name)
-    return _sumo_world_class(scenario).check(scenario) if name == "sumo" else []
+    if name != "sumo" and scenario.world.pedestrian_sites_from_crossings:
+        raise ScenarioError(scenario.source, "world.pedestrian_sites", 'sites ("from_crossings" needs the sumo '
+                            "backend: the sites are taken from a SUMO net's crossings)", found=f"--backend {name}")
+    if name != "sumo" and scenario.world.occluders_from_simulation:
+        raise ScenarioError(scenario.source, "world.occluders", 'boxes ("from_simulation" needs the sumo backend: '
+                            "the occluders are SUMO's stopped vehicles)", found=f"--backend {name}")
+
+
+def check_world(scenario: Scenario, backend: str | None = None) -> WorldCheck:
+    """Check what the world of ``scenario`` on ``backend`` reads besides the scenario file, without
+    starting it (SUMO: the configuration's files and the ego's route against the network).
+    Raises :class:`ScenarioError` on the first problem; returns the scenario as the world runs it
+    (``world.pedestrian_sites = "from_crossings"``: the sites it takes from the net, by the world's
+    own code) and the warnings, one line each (:class:`~aif_traffic.adapters.base.WorldCheck`)."""
+    name = backend or scenario.world.backend
+    _check_backend(scenario, name)
+    return _sumo_world_class(scenario).check(scenario) if name == "sumo" else WorldCheck(scenario)
 
 
 def check_run(scenario: Scenario, backend: str | None = None, sumo_run=None) -> None:
@@ -71,8 +86,7 @@ def make_world(scenario: Scenario, backend: str | None = None, env=None, sumo_ru
     :class:`~aif_traffic.adapters.sumo_options.SumoRun` (its output folder, ``--fcd``, ``--gui``),
     checked by :func:`check_run`."""
     name = backend or scenario.world.backend
-    if name not in BACKENDS:
-        raise ScenarioError(scenario.source, "world.backend", "one of " + ", ".join(repr(b) for b in BACKENDS), name)
+    _check_backend(scenario, name)
     if env is not None and (name != "highway" or scenario.model != "traffic"):
         raise ScenarioError(scenario.source, "model", "the traffic model on the highway backend for a given env",
                             scenario.model)
@@ -80,4 +94,4 @@ def make_world(scenario: Scenario, backend: str | None = None, env=None, sumo_ru
     return BACKENDS[name](scenario, env, sumo_run)
 
 
-__all__ = ["BACKENDS", "World", "check_run", "check_world", "make_world"]
+__all__ = ["BACKENDS", "World", "WorldCheck", "check_run", "check_world", "make_world"]

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Protocol
 
 from aif_traffic.records import Action, Observation
+from aif_traffic.scenario import Scenario
 
 
 class World(Protocol):
@@ -27,3 +29,17 @@ class World(Protocol):
 
     def close(self) -> None:
         """Release the simulator."""
+
+
+@dataclass(frozen=True)
+class WorldCheck:
+    """What checking a world's inputs without starting it found (``aif-traffic validate``).
+
+    scenario: the scenario as the world runs it (with ``world.pedestrian_sites = "from_crossings"``
+    its sites are those the SUMO world takes from the net); warnings: one line each; axes: the
+    names of the road frame's coordinates the sites are in: ("x", "y"), or ("s", "r") on a SUMO
+    route's lane frame (along the route, left of it)."""
+
+    scenario: Scenario
+    warnings: tuple[str, ...] = ()
+    axes: tuple[str, str] = ("x", "y")

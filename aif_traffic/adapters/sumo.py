@@ -46,7 +46,6 @@ the world is the same either way.
 
 from __future__ import annotations
 
-import dataclasses
 import contextlib
 import io
 import logging
@@ -57,10 +56,11 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from aif_traffic import geometry
+from aif_traffic.adapters.base import WorldCheck
 from aif_traffic.adapters.sumo_buildings import building_walls, road_walls
-from aif_traffic.adapters.sumo_lights import light_states, runs_red
+from aif_traffic.adapters.sumo_lights import RedLightRuns, light_states
 from aif_traffic.adapters.sumo_messages import SumoMessages, capturing
-from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare
+from aif_traffic.adapters.sumo_net import NEAR_ROUTE, SumoSetup, prepare, with_sites
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.adapters.sumo_options import SumoRun, check_display, option_arguments, sumo_binary
 from aif_traffic.kinematics import step_bicycle, step_point_mass, steering_noise_scale
@@ -126,7 +126,13 @@ class SumoWorld(ABC):
         self.half_width = scenario.world.lane_width / 2.0
         self.t = 0.0
         self._started = False
+        self.red_lights = RedLightRuns()  # the worlds that drive through lights step it (sumo_lights)
         self._init_run(run)
+
+    @property
+    def red_light_runs(self) -> int:
+        """The steps of this run so far in which the ego's front crossed a red light's stop line."""
+        return self.red_lights.count
 
     def _init_run(self, run: SumoRun | None) -> None:
         """Where SUMO writes and through what (:class:`SumoRun`; none: libsumo, no outputs), and
@@ -137,11 +143,15 @@ class SumoWorld(ABC):
         self._messages: SumoMessages | None = None
 
     @classmethod
-    def check(cls, scenario: Scenario) -> list[str]:
+    def check(cls, scenario: Scenario) -> WorldCheck:
         """Check the scenario's SUMO files and the ego's route against the net without starting
         SUMO (``aif-traffic validate``): a :class:`ScenarioError` on the first problem, else the
-        warnings (one line each)."""
-        return list(prepare(scenario, cls.default_config).warnings)
+        scenario as the world runs it and the warnings (one line each)."""
+        return cls._checked(scenario, prepare(scenario, cls.default_config))
+
+    @staticmethod
+    def _checked(scenario: Scenario, setup: SumoSetup) -> WorldCheck:
+        return WorldCheck(with_sites(scenario, setup), tuple(setup.warnings), setup.route.axes)
 
     # -- SUMO's side of the scene ---------------------------------------------------------------
     def _add_types(self) -> None:
@@ -443,7 +453,8 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
     are seen (``Observation.stop_lines``: the stop line's road x and its state, 1 red, 0.5 amber,
     0 green; :mod:`aif_traffic.adapters.sumo_lights`); a step in which the ego's front crosses the
     line of a light that was red when the step began is logged as a warning and counted
-    (``red_light_runs``).
+    (:class:`~aif_traffic.adapters.sumo_lights.RedLightRuns`, as the traffic world counts it: the
+    CSV's ``red_light``, the metric ``red_lights``).
 
     For the record (``<run>.road_users.csv`` and the sidecar's ``road``, drawn by ``aif-traffic
     animate``), the sensor also reads SUMO's road users in range and which of them are in line of
@@ -453,20 +464,18 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
 
     def __init__(self, scenario: Scenario, run: SumoRun | None = None):
         super().__init__(scenario, run)
-        if scenario.world.pedestrian_sites_from_crossings:  # the driver's sites: the net's crossings on the route
-            self.scenario = dataclasses.replace(scenario, world=dataclasses.replace(
-                scenario.world, pedestrian_sites=list(self.setup.sites)))
+        self.scenario = with_sites(scenario, self.setup)  # from_crossings: the driver's sites, the net's crossings
         self.sites = np.array([[p.x, p.y] for p in self.setup.sites], dtype=float).reshape(-1, 2)
         self.present = [p.present for p in self.setup.sites]
         self.walks = list(self.setup.walks)  # per site: how its person enters and crosses (sumo_sites.SiteWalk)
         self.walls = road_walls(building_walls(self.setup.files), self.road, self.route.x_range, NEAR_ROUTE)
 
     @classmethod
-    def check(cls, scenario: Scenario) -> list[str]:
+    def check(cls, scenario: Scenario) -> WorldCheck:
         """:meth:`SumoWorld.check`, and the building polygons of the additional files read."""
         setup = prepare(scenario, cls.default_config)
         building_walls(setup.files)
-        return list(setup.warnings)
+        return cls._checked(scenario, setup)
 
     def _init_state(self, seed: int) -> None:
         ego, route = self.scenario.ego, self.route
@@ -477,7 +486,7 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         self._walked: dict[int, float] = {}  # per straight walker still walking: the distance it has walked [m]
         self._conflict = False
         self._ids, self._kinds, self._users = {}, {}, []  # SUMO's road users (SumoRoadUsers)
-        self.red_light_runs = 0
+        self.red_lights = RedLightRuns()
 
     def _advance(self, action: Action) -> None:
         s = self.state
@@ -487,8 +496,7 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
         if self._collided:
             vx = vy = ax = ay = 0.0
             x, y = s["x"], s["y"]
-        if runs_red(lights, s["x"] + EGO_LENGTH / 2.0, float(x) + EGO_LENGTH / 2.0):
-            self.red_light_runs += 1
+        if self.red_lights.step(lights, s["x"], float(x)):
             log.warning("the ego's front crossed a red light's stop line at t = %.1f s", self.t + DT)
         self.state = {"x": float(x), "y": float(y), "vx": float(vx), "vy": float(vy), "ax": float(ax), "ay": float(ay)}
 
@@ -648,7 +656,7 @@ class SumoOcclusionWorld(SumoRoadUsers, SumoWorld):
             x=s["x"], y=s["y"] + 0.0, heading=math.atan2(s["vy"], s["vx"]) + 0.0 if speed > 1e-9 else 0.0,
             speed=speed, vx=s["vx"], vy=s["vy"] + 0.0, ax=s["ax"], ay=s["ay"] + 0.0, conflict=bool(self._conflict),
             lane_exit=bool(abs(s["y"]) > self.half_width), ped_gap=self.ped_gap(), collision=bool(self._collided),
-            contact_speed=self._contact_speed_or_nan())
+            contact_speed=self._contact_speed_or_nan(), red_light=self.red_lights.last)
 
 
 

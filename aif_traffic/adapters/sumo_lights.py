@@ -5,11 +5,15 @@ Both SUMO worlds that drive a route through lights use this: the traffic model's
 (:class:`~aif_traffic.adapters.sumo.SumoOcclusionWorld`, positions its road frame's x: s on a
 route off +x, SUMO's x along it).  A stop line is a :class:`~aif_traffic.adapters.sumo_route.StopLine`
 (the end of the lane whose connection a light controls, the light's id and the connection's link
-index); its state is read each step with ``trafficlight.getRedYellowGreenState``.
+index); its state is read each step with ``trafficlight.getRedYellowGreenState``.  A step in
+which the ego's front crosses a line whose light was red when the step began is a red light run
+(:class:`RedLightRuns`: the CSV's ``red_light``, the metric ``red_lights``), counted the same way
+in both worlds.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Iterable
 
 from aif_traffic.scenario import EGO_LENGTH
@@ -36,4 +40,22 @@ def runs_red(lights: Iterable[tuple[float, float]], front0: float, front1: float
     return any(front0 <= line < front1 for line, state in lights if state >= 1.0)
 
 
-__all__ = ["LIGHT_STATE", "light_states", "runs_red"]
+@dataclass
+class RedLightRuns:
+    """The ego's red light runs in a SUMO world's run: whether its front crossed the stop line of
+    a red light in the last step (``last``: that step's ``GroundTruth.red_light``) and in how many
+    steps so far (``count``)."""
+
+    last: bool = False
+    count: int = 0
+
+    def step(self, lights: Iterable[tuple[float, float]], centre0: float, centre1: float) -> bool:
+        """Take in one step of the ego, its centre moving from ``centre0`` to ``centre1`` [m along
+        the lights' axis: the road frame's x, or the route's s] past ``lights`` (:func:`light_states`
+        at the step's start): whether its front (``EGO_LENGTH / 2`` ahead) ran a red (:func:`runs_red`)."""
+        self.last = runs_red(lights, centre0 + EGO_LENGTH / 2.0, centre1 + EGO_LENGTH / 2.0)
+        self.count += int(self.last)
+        return self.last
+
+
+__all__ = ["LIGHT_STATE", "RedLightRuns", "light_states", "runs_red"]

@@ -142,6 +142,12 @@ class EgoRoute:
     stop_lines: tuple[StopLine, ...] = ()
     lane_changes: tuple[tuple[float, float], ...] = ()
 
+    @property
+    def axes(self) -> tuple[str, str]:
+        """The names of the road frame's coordinates: ("x", "y") along +x (SUMO's, shifted), ("s",
+        "r") in a route's lane frame."""
+        return ("x", "y") if self.frame.route is None else ("s", "r")
+
 
 @dataclass(frozen=True)
 class SumoSetup:
@@ -376,10 +382,21 @@ def resolve_sites(scenario: Scenario, net, route: EgoRoute) -> list[PedestrianSi
         points = [route.frame.from_sumo(c.x, c.y)[:2] for c in crossing_sites(net, list(route.edges))]
     sites = [PedestrianSite(float(x), float(y), False) for x, y in points if x - route.start_x > reach]
     if not sites:
+        found = f"none on the route's edges ({route.key})" if not points else \
+            f"{len(points)} on the route's edges ({route.key}), none ahead of the start"
         raise ScenarioError(scenario.source, "world.pedestrian_sites", "a route over at least one of the net's "
                             f"crossings ahead of the ego's start (from_crossings; more than {reach:g} m ahead)",
-                            found="none")
+                            found=found)
     return sites
+
+
+def with_sites(scenario: Scenario, setup: SumoSetup) -> Scenario:
+    """The scenario as its SUMO world runs it: with ``pedestrian_sites = "from_crossings"`` its
+    sites those :func:`prepare` took from the net (``setup.sites``, :func:`resolve_sites`), else
+    the scenario as it is."""
+    if not scenario.world.pedestrian_sites_from_crossings:
+        return scenario
+    return dataclasses.replace(scenario, world=dataclasses.replace(scenario.world, pedestrian_sites=list(setup.sites)))
 
 
 def check_near_route(scenario: Scenario, route: EgoRoute, sites: list[PedestrianSite]) -> None:
@@ -426,4 +443,4 @@ def prepare(scenario: Scenario, default_config: str) -> SumoSetup:
 
 
 __all__ = ["EgoRoute", "SITE_REACH", "SumoSetup", "check_near_route", "ego_route", "find_config", "prepare", "read_net", "resolve_sites",
-           "route_edges", "route_ids", "site_walks"]
+           "route_edges", "route_ids", "site_walks", "with_sites"]

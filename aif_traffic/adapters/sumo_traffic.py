@@ -53,10 +53,11 @@ import numpy as np
 
 from aif_traffic import geometry
 from aif_traffic.adapters.approaches import approach_visibility
+from aif_traffic.adapters.base import WorldCheck
 from aif_traffic.adapters.sumo import CONTACT_RADIUS, EGO, EGO_ROUTE, SumoWorld
 from aif_traffic.adapters.sumo_approaches import REACH, ApproachLink, open_approaches, route_approaches
 from aif_traffic.adapters.sumo_buildings import building_walls
-from aif_traffic.adapters.sumo_lights import light_states, runs_red
+from aif_traffic.adapters.sumo_lights import RedLightRuns, light_states
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_ahead, lane_bend, lane_curvature, lane_turn_left,
@@ -162,11 +163,14 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         self._started = False
         self._curvatures: dict = {}  # lane id -> curvature profile (sumo_route.lane_curvature)
         self._links: dict[str, tuple] = {}  # vehicle key -> its next link this step (SUMO's, read by _bend)
+        self.red_lights = RedLightRuns()
         self._init_run(run)
 
     @classmethod
-    def check(cls, scenario: Scenario) -> list[str]:
-        return list(prepare_traffic(scenario, cls.default_config).warnings)
+    def check(cls, scenario: Scenario) -> WorldCheck:
+        """:meth:`SumoWorld.check` for the traffic world: its files and its route (in its lane
+        frame) without starting SUMO."""
+        return WorldCheck(scenario, tuple(prepare_traffic(scenario, cls.default_config).warnings), ("s", "r"))
 
     # -- life cycle -----------------------------------------------------------------------------
     def reset(self, seed: int) -> Observation:
@@ -216,8 +220,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         """The ego's point mass in the route frame: [s, vs, r, vr] and the accelerations [a_s, a_r]."""
         self.state = np.array([self.setup.start_s, self.setup.start_speed, self.setup.start_r, 0.0])
         self.accel = np.zeros(2)
-        self._red_run = False
-        self.red_light_runs = 0
+        self.red_lights = RedLightRuns()
 
     # -- the ego --------------------------------------------------------------------------------
     def _advance(self, action: Action) -> None:
@@ -228,8 +231,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         a_s, a_r = (-vs / DT, -vr / DT) if self._collided else (action.acceleration, action.lateral_acceleration)
         lights = self._lights(s)
         s, vs, a_s, r, vr, a_r = step_car_mass(s, vs, r, vr, a_s, a_r, DT)
-        self._red_run = runs_red(lights, self.state[0] + EGO_LENGTH / 2.0, float(s) + EGO_LENGTH / 2.0)
-        self.red_light_runs += int(self._red_run)
+        self.red_lights.step(lights, float(self.state[0]), float(s))
         self.state = np.array([float(s), float(vs), float(r), float(vr)])
         self.accel = np.array([float(a_s), float(a_r)])
 
@@ -474,7 +476,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             x=x, y=y, heading=heading, speed=speed, vx=vx, vy=vy, ax=ax, ay=ay,
             lane_exit=self._off_road(r, lanes, self._half_width(width)), collision=bool(self._collided),
             contact_speed=self._contact_speed_or_nan(), lead_gap=gap, lead_speed=lead_speed,
-            collided_with=self.collided_with, s=s, r=r, lane_centre=centre, red_light=bool(self._red_run))
+            collided_with=self.collided_with, s=s, r=r, lane_centre=centre, red_light=self.red_lights.last)
 
     # -- records for the animation (read-only views of the true road) ---------------------------
     def road_users_truth(self) -> tuple[RoadUser, ...]:

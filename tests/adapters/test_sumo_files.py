@@ -194,7 +194,7 @@ def test_a_short_route_is_a_warning(capsys):
     assert main(["validate", "urban_bus_stop", "--set", "duration=60.0"]) == 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "warning" in err[0] and "ego.route" in err[0] and "580 m" in err[0]
-    assert check_world(load_scenario("urban_bus_stop")) == []
+    assert check_world(load_scenario("urban_bus_stop")).warnings == ()
 
 
 # (scenario, overrides given the worlds, the file and the key the error names)

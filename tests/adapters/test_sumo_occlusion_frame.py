@@ -17,8 +17,10 @@ from aif_traffic.adapters.sumo_route import build_route, lane_on
 from aif_traffic.adapters.sumo_sites import crossing_sites
 from aif_traffic.cli import main
 from aif_traffic.models import make_agent
-from aif_traffic.runner import run_episode
+from aif_traffic.records import Action
+from aif_traffic.runner import columns_for, run_episode
 from aif_traffic.scenario import EGO_LENGTH, load_scenario
+from tests.adapters.test_contact import ScriptedDriver  # the same action at every step, through the runner
 
 pytest.importorskip("libsumo")
 sumo = pytest.importorskip("sumo")
@@ -252,8 +254,35 @@ def test_the_bus_stop_turn_with_a_red_on_arrival_stops_at_the_line_then_turns_on
     assert seen[-1][0] > 260.0  # turned on the green and drove on past the site
     m = traj.metrics
     assert not m["collision"] and not m["conflict"] and m["min_ped_gap"] > 1.0
+    assert m["red_lights"] == 0 and not traj.column("red_light").any()  # stopped at the red: none in the CSV either
     x, v = traj.column("x"), traj.column("speed")
     assert v[(x + EGO_LENGTH / 2.0 > line.s) & (x < 258.0)].min() < 1.0  # stops short of the pedestrian
+
+
+@pytest.mark.parametrize("acceleration", [0.0, -6.0])
+def test_a_red_light_run_is_a_csv_row_and_counted_as_in_the_traffic_world(acceleration):
+    """The bus-stop turn with 10 s of warmup: J's light for the ego's left turn is red until 15 s
+    into the run.  A scripted ego from s = 170 m at 10 m/s that keeps its speed crosses J's stop
+    line (s = 192.8 m) in the third second: the CSV's ``red_light`` is 1 in that step's row only
+    and ``red_lights`` is 1, as the world counted (``red_light_runs``); braking at 6 m/s^2 it
+    stands before the line: ``red_lights`` 0.  The column is the last of the SUMO run's header."""
+    scenario = load_scenario(TURN, ["world.sumo_warmup=10.0", "ego.x=170.0", "duration=4.0"])
+    world = make_world(scenario)
+    try:
+        traj = run_episode(world, ScriptedDriver(Action(acceleration=acceleration)), scenario, 0)
+        counted = world.red_light_runs
+        (line,) = world.route.stop_lines
+    finally:
+        world.close()
+    assert traj.columns == columns_for(scenario, "sumo") and traj.columns[-1] == "red_light"
+    fronts, red = traj.column("x") + EGO_LENGTH / 2.0, traj.column("red_light")
+    crossed = np.flatnonzero((fronts[:-1] <= line.s) & (fronts[1:] > line.s)) + 1  # the row after the crossing
+    if acceleration == 0.0:
+        assert crossed.tolist() == [11] and np.flatnonzero(red).tolist() == [11]
+        assert traj.metrics["red_lights"] == counted == 1
+    else:
+        assert fronts.max() < line.s - 5.0 and not red.any()
+        assert traj.metrics["red_lights"] == counted == 0
 
 
 def test_the_lights_of_a_route_along_plus_x_are_its_lane_frames_at_sumo_x():

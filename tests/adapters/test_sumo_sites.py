@@ -3,17 +3,20 @@ crosses there (over the net's crossing, or straight across mid-block), and the s
 ``pedestrian_sites = "from_crossings"`` are the crossings on the ego's route in route order."""
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 import sumolib
 
-from aif_traffic.adapters import make_world
+from aif_traffic.adapters import check_world, make_world
 from aif_traffic.adapters.sumo_net import read_net
 from aif_traffic.adapters.sumo_sites import site_walk
+from aif_traffic.cli import main
 from aif_traffic.records import Action
 from aif_traffic.scenario import ScenarioError, load_scenario
+from tests.adapters.test_sumo_occlusion_frame import TURN, build_street  # the bus-stop turn; a street of no crossing
 
 ROOT = Path(__file__).resolve().parents[2]
 GRID_ROW = ['world.sumo_config="../sumo_nets/grid/grid.sumocfg"', "world.lane_width=3.2",
@@ -98,3 +101,80 @@ def test_from_crossings_runs_with_the_sites_the_world_took(runs):
     sites = traj.scenario.world.pedestrian_sites
     assert [(s.x, s.y, s.present) for s in sites] == [(39.0, -4.0, False)]
     assert not traj.metrics["collision"] and traj.column("speed").min() < 9.0
+
+
+def _validated_sites(path, overrides: list[str], capsys) -> tuple[str, list[tuple[float, float]]]:
+    """(the axes' names, the sites) that ``aif-traffic validate`` prints for a from_crossings scenario."""
+    capsys.readouterr()
+    assert main(["validate", str(path)] + [a for o in overrides for a in ("--set", o)]) == 0
+    (line,) = capsys.readouterr().out.strip().splitlines()
+    match = re.search(r"(\d+) sites from the net's crossings at \((\w), (\w)\) = (.*) m\)$", line)
+    assert match, line
+    sites = [(float(x), float(y)) for x, y in re.findall(r"\((-?[\d.]+), (-?[\d.]+)\)", match.group(4))]
+    assert int(match.group(1)) == len(sites)
+    return match.group(2) + match.group(3), sites
+
+
+@pytest.mark.parametrize("case", ["grid row 0", "bus-stop turn"])
+def test_validate_reports_the_sites_the_world_takes_from_the_crossings(scenarios_dir, capsys, case):
+    """``validate`` of a from_crossings scenario prints the count and the road-frame places of the
+    sites the world will use (made, not started: the same sites, to the 0.1 m printed): grid's
+    row 0 (along +x: x, y) six, the bus-stop turn (its lane frame: s, r) three."""
+    path, overrides = ((scenarios_dir / "occlusion_pedestrian_sumo.toml", GRID_ROW) if case == "grid row 0" else
+                       (TURN, ['world.pedestrian_sites="from_crossings"']))
+    axes, printed = _validated_sites(path, overrides, capsys)
+    scenario = load_scenario(path, overrides)
+    world = make_world(scenario)
+    try:
+        used = [(round(p.x, 1), round(p.y, 1)) for p in world.scenario.world.pedestrian_sites]
+    finally:
+        world.close()
+    assert printed == used and len(used) == (6 if case == "grid row 0" else 3)
+    assert axes == ("xy" if case == "grid row 0" else "sr")
+    assert check_world(scenario).scenario.world.pedestrian_sites == world.scenario.world.pedestrian_sites
+
+
+def test_a_route_over_no_crossing_is_the_same_one_line_in_validate_and_run(scenarios_dir, tmp_path, capsys):
+    """A straight street with no crossing (two dead ends): ``validate`` and ``run`` of
+    from_crossings there fail alike, exit status 2, in one line naming the file and
+    world.pedestrian_sites, what was expected and that the route's edges have none; the run
+    writes nothing."""
+    build_street(tmp_path, 0.0)
+    (tmp_path / "street.sumocfg").write_text('<configuration><input><net-file value="street.net.xml"/></input>'
+                                             "</configuration>")
+    overrides = [f'world.sumo_config="{tmp_path / "street.sumocfg"}"', "world.lane_width=3.2", 'ego.edges=["ab"]',
+                 "ego.x=20.0", "world.occluders=[]", 'world.pedestrian_sites="from_crossings"']
+    args = [a for o in overrides for a in ("--set", o)]
+    path = scenarios_dir / "occlusion_pedestrian_sumo.toml"
+    capsys.readouterr()
+    lines = []
+    for command in (["validate", str(path)], ["run", str(path), "--out", str(tmp_path / "out")]):
+        assert main(command + args) == 2
+        captured = capsys.readouterr()
+        assert captured.out == "" and captured.err.count("\n") == 1 and "Traceback" not in captured.err
+        lines.append(captured.err)
+    assert lines[0] == lines[1]
+    assert lines[0] == (f"aif-traffic: error: {path}: world.pedestrian_sites: expected a route over at least one "
+                        "of the net's crossings ahead of the ego's start (from_crossings; more than 4.5 m ahead), "
+                        "found none on the route's edges (ego.edges)\n")
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").rglob("*.*"))
+
+
+@pytest.mark.parametrize("scenario, overrides, needle", [
+    ("occlusion_pedestrian_sumo.toml", ['world.pedestrian_sites="from_crossings"'],
+     'world.pedestrian_sites: expected sites ("from_crossings" needs the sumo backend'),
+    ("urban_bus_stop.toml", [], 'world.occluders: expected boxes ("from_simulation" needs the sumo backend'),
+])
+def test_what_only_sumo_gives_on_the_highway_backend_is_one_line(scenarios_dir, tmp_path, capsys, scenario, overrides,
+                                                                  needle):
+    """``--backend highway`` over a SUMO scenario whose sites come from the net's crossings or whose
+    occluders from SUMO's vehicles: one line in validate and run (validate said ok, with 0 sites
+    for the first, and the runs failed with an IndexError and an AttributeError)."""
+    args = ["--backend", "highway"] + [a for o in overrides for a in ("--set", o)]
+    capsys.readouterr()
+    for command in (["validate", str(scenarios_dir / scenario)],
+                    ["run", str(scenarios_dir / scenario), "--out", str(tmp_path / "out")]):
+        assert main(command + args) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and needle in err and err.strip().endswith("found --backend highway"), err
+    assert not (tmp_path / "out").exists()

@@ -40,7 +40,8 @@ def test_sims_behave_on_sumo_as_on_highway_env(runs, sim):
     for seed in range(5):
         sumo = runs(f"occlusion_{sim}.toml", seed, ("world.backend=\"sumo\"",))
         highway = runs(f"occlusion_{sim}.toml", seed)
-        assert sumo.backend == "sumo" and sumo.columns == highway.columns
+        assert sumo.backend == "sumo" and sumo.columns == highway.columns + ["red_light"]  # SUMO's routes have lights
+        assert sumo.metrics["red_lights"] == 0 and "red_lights" not in highway.metrics  # the occlusion net has none
         assert abs(sumo.metrics["resolve_time"] - highway.metrics["resolve_time"]) <= 0.4
         assert not sumo.metrics["collision"] and not sumo.metrics["conflict"]
         t, v = sumo.column("t"), sumo.column("speed")

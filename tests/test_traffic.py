@@ -261,3 +261,18 @@ def test_the_ego_slows_into_a_junction_whose_cross_street_a_truck_hides_and_yiel
     assert s_hidden > end and s_seen > end  # through the junction either way
     _, crashed_car, s_car, _ = _through_the_corner(truck=True, car_longitudinal=45.0, duration=12.0)  # it waits for the car
     assert not crashed_car and s_car > end
+
+
+def test_a_run_does_not_depend_on_the_highway_env_runs_before_it_in_the_process():
+    """intersection-v0 sets its IDM cars' class attributes (DISTANCE_WANTED, COMFORT_ACC_MAX/MIN)
+    at every reset; the worlds put highway-env's vehicle classes back before theirs, so a
+    highway-v0 run gives the same CSV after an intersection-v0 run as before it."""
+    from highway_env.vehicle.behavior import IDMVehicle
+
+    highway = load_scenario(SCENARIOS / "traffic" / "highway.toml", ["duration=2.0"])
+    before = run_scenario(highway, seed=1).csv_text()
+    defined = IDMVehicle.COMFORT_ACC_MAX
+    run_scenario(load_scenario(SCENARIOS / "traffic" / "intersection.toml", ["duration=0.4"]), seed=1)
+    assert IDMVehicle.COMFORT_ACC_MAX == 6 != defined  # what intersection-v0 leaves behind
+    assert run_scenario(highway, seed=1).csv_text() == before
+    assert IDMVehicle.COMFORT_ACC_MAX == defined

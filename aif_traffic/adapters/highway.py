@@ -21,6 +21,7 @@ import gymnasium
 import numpy as np
 
 from aif_traffic.adapters import frames
+from aif_traffic.adapters.highway_classes import restore_vehicle_classes
 from aif_traffic.envs import occluded_pedestrian, register_envs
 from aif_traffic.kinds import kind_of
 from aif_traffic.records import Action, GroundTruth, Observation
@@ -178,6 +179,7 @@ class HighwayWorld:
         self.t = 0.0
 
     def reset(self, seed: int) -> Observation:
+        restore_vehicle_classes()  # what other envs set on highway-env's vehicle classes does not carry over
         self.env.reset(seed=seed)
         self.t = 0.0
         return self.binding.observation(self.env.unwrapped.reading, self.scenario, self.t)  # float64, unclipped

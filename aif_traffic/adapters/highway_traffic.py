@@ -54,6 +54,7 @@ from highway_env.vehicle.kinematics import Vehicle
 from aif_traffic import geometry
 from aif_traffic.adapters.highway import occlusion_env_config
 from aif_traffic.adapters import frames
+from aif_traffic.adapters.highway_classes import restore_vehicle_classes
 from aif_traffic.adapters.approaches import approach_visibility
 from aif_traffic.adapters.highway_route import RouteLanes, build_route, lane_curvature, lanes_beside, route_lanes
 from aif_traffic.envs import register_envs
@@ -203,6 +204,7 @@ class TrafficWorld:
                                   disable_env_checker=True)
         try:
             env = gymnasium.make(name, render_mode=render_mode, config=config)
+            restore_vehicle_classes()
             env.reset(seed=0)  # a configuration the env cannot build fails here, not in the run
         except Exception as err:  # noqa: BLE001  (gymnasium and highway-env raise many kinds)
             tried = ", ".join(STRAIGHT_ENVS + ROUTE_ENVS + (STREET_ENV,))
@@ -213,6 +215,7 @@ class TrafficWorld:
 
     # -- the scene ------------------------------------------------------------------------------
     def reset(self, seed: int) -> Observation:
+        restore_vehicle_classes()  # what other envs set on highway-env's vehicle classes does not carry over
         self.env.reset(seed=seed)
         base = self.base
         old = base.vehicle

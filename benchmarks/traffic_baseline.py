@@ -36,7 +36,7 @@ distance travelled.
 
 Deterministic: each run uses a fresh env seeded with its seed, and the IDM class parameters that
 intersection-v0 overwrites globally (``IDMVehicle.DISTANCE_WANTED`` etc.) are restored before
-every run, so the results do not depend on the order of the runs.
+every run (``adapters.highway_classes.restore_vehicle_classes``, as the worlds do), so the results do not depend on the order of the runs.
 """
 
 from __future__ import annotations
@@ -54,6 +54,8 @@ from highway_env.envs.intersection_env import IntersectionEnv
 from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.controller import ControlledVehicle
 
+from aif_traffic.adapters.highway_classes import restore_vehicle_classes
+
 SHORT = {"duration": 12, "policy_frequency": 5}
 ENVS: dict[str, dict[str, Any]] = {
     "highway-v0": {
@@ -69,17 +71,6 @@ ENVS: dict[str, dict[str, Any]] = {
     "intersection-v0": dict(SHORT),
 }
 DRIVERS = ("idm", "constant")
-
-# intersection-v0's _make_vehicles sets these on the IDMVehicle *class* (process-wide).
-_IDM_CLASS_PARAMS = ("DISTANCE_WANTED", "COMFORT_ACC_MAX", "COMFORT_ACC_MIN")
-_IDM_DEFAULTS = {name: getattr(IDMVehicle, name) for name in _IDM_CLASS_PARAMS}
-
-
-def restore_idm_class_params() -> None:
-    """Undo the process-wide IDMVehicle class changes made by intersection-v0's reset."""
-    for name, value in _IDM_DEFAULTS.items():
-        setattr(IDMVehicle, name, value)
-
 
 def replace_ego(base, driver: str):
     """Replace the env's controlled vehicle by a self-driving vehicle of kind ``driver``.
@@ -159,7 +150,7 @@ def collision_partner(base, ego, crashed_before: set[int]) -> dict | None:
 
 def run(env_id: str, driver: str, seed: int) -> dict:
     """One run of ``driver`` as the ego in ``env_id`` with ``seed``; returns its record."""
-    restore_idm_class_params()
+    restore_vehicle_classes()  # intersection-v0's class-wide IDM settings do not carry over
     t0 = time.perf_counter()
     env = gymnasium.make(env_id, render_mode="rgb_array", config=ENVS[env_id])
     try:

@@ -102,18 +102,7 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
                         dx, dy = x - frame[b, 0], y - frame[b, 1]
                         a0 = dx * frame[b, 2] + dy * frame[b, 3]
                         a1 = -dx * frame[b, 3] + dy * frame[b, 2]
-                        t_enter, t_exit, inside = 0.0, 1.0, True
-                        for axis in range(2):
-                            pa = a0 if axis == 0 else a1
-                            da = tb[p, k, b, axis] - pa
-                            h = frame[b, 4 + axis]
-                            if abs(da) < _PARALLEL_EPS:
-                                inside = inside and abs(pa) < h
-                            else:
-                                t1, t2 = (-h - pa) / da, (h - pa) / da
-                                t_enter = max(t_enter, min(t1, t2))
-                                t_exit = min(t_exit, max(t1, t2))
-                        if inside and t_enter < t_exit:
+                        if slabs_cross(a0, a1, tb[p, k, b, 0] - a0, tb[p, k, b, 1] - a1, frame[b, 4], frame[b, 5]):
                             seen = False
                             break
                     if seen:
@@ -132,6 +121,25 @@ def occlusion_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, in
                         break
             group_paths(rep, obs[m, :, t], new_rep)  # split groups whose members saw different things
     return xs, vxs, axs, ys, vys, obs, conflict, hits, groups, applied
+
+
+@kernel
+def slabs_cross(a0, a1, d0, d1, h0, h1):
+    """The Liang-Barsky clip of :func:`geometry.segments_cross_boxes` in a box's frame, with the
+    same operations: whether the segment from (a0, a1) along (d0, d1) [m] passes through the
+    interior of the box of half extents (h0, h1) [m] about the origin."""
+    t_enter, t_exit, inside = 0.0, 1.0, True
+    for axis in range(2):
+        pa = a0 if axis == 0 else a1
+        da = d0 if axis == 0 else d1
+        h = h0 if axis == 0 else h1
+        if abs(da) < _PARALLEL_EPS:
+            inside = inside and abs(pa) < h
+        else:
+            t1, t2 = (-h - pa) / da, (h - pa) / da
+            t_enter = max(t_enter, min(t1, t2))
+            t_exit = min(t_exit, max(t1, t2))
+    return inside and t_enter < t_exit
 
 
 @kernel

@@ -16,11 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from aif_traffic import geometry
 from aif_traffic.compiled import kernel
-from aif_traffic.models.occlusion_kernel import group_paths, step_point_mass
-
-_PARALLEL_EPS = geometry._PARALLEL_EPS
+from aif_traffic.models.occlusion_kernel import crosses_wall, group_paths, slabs_cross, step_point_mass
 
 
 @kernel
@@ -75,18 +72,7 @@ def site_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, null, f
                         dx, dy = x - frame[b, 0], y - frame[b, 1]
                         a0 = dx * frame[b, 2] + dy * frame[b, 3]
                         a1 = -dx * frame[b, 3] + dy * frame[b, 2]
-                        t_enter, t_exit, inside = 0.0, 1.0, True
-                        for axis in range(2):
-                            pa = a0 if axis == 0 else a1
-                            da = tb[p, k, t, b, axis] - pa
-                            h = frame[b, 4 + axis]
-                            if abs(da) < _PARALLEL_EPS:
-                                inside = inside and abs(pa) < h
-                            else:
-                                t1, t2 = (-h - pa) / da, (h - pa) / da
-                                t_enter = max(t_enter, min(t1, t2))
-                                t_exit = min(t_exit, max(t1, t2))
-                        if inside and t_enter < t_exit:
+                        if slabs_cross(a0, a1, tb[p, k, t, b, 0] - a0, tb[p, k, t, b, 1] - a1, frame[b, 4], frame[b, 5]):
                             seen = False
                             break
                     shown = seen and present[p, k]
@@ -242,33 +228,7 @@ def segment_crosses_box(ax, ay, bx, by, box):
     dx0, dy0, dx1, dy1 = ax - box[0], ay - box[1], bx - box[0], by - box[1]
     a0, a1 = dx0 * c + dy0 * s, -dx0 * s + dy0 * c
     b0, b1 = dx1 * c + dy1 * s, -dx1 * s + dy1 * c
-    t_enter, t_exit, inside = 0.0, 1.0, True
-    for axis in range(2):
-        pa = a0 if axis == 0 else a1
-        da = (b0 - a0) if axis == 0 else (b1 - a1)
-        h = box[2 + axis] / 2.0
-        if abs(da) < _PARALLEL_EPS:
-            inside = inside and abs(pa) < h
-        else:
-            t1, t2 = (-h - pa) / da, (h - pa) / da
-            t_enter = max(t_enter, min(t1, t2))
-            t_exit = min(t_exit, max(t1, t2))
-    return inside and t_enter < t_exit
-
-
-@kernel
-def segment_crosses_wall(ax, ay, bx, by, wall):
-    """Compiled scalar twin of :func:`geometry.segments_cross_walls` for one segment a->b [m] and
-    one wall (4,) [x0, y0, x1, y1]: a crossing strictly inside the segment, within the wall."""
-    d0, d1 = bx - ax, by - ay
-    e0, e1 = wall[2] - wall[0], wall[3] - wall[1]
-    rel0, rel1 = wall[0] - ax, wall[1] - ay
-    denom = d0 * e1 - d1 * e0
-    if not abs(denom) > _PARALLEL_EPS:
-        return False
-    t = (rel0 * e1 - rel1 * e0) / denom
-    u = (rel0 * d1 - rel1 * d0) / denom
-    return t > 0.0 and t < 1.0 and u >= 0.0 and u <= 1.0
+    return slabs_cross(a0, a1, b0 - a0, b1 - a1, box[2] / 2.0, box[3] / 2.0)
 
 
 @kernel
@@ -298,7 +258,8 @@ def phantom_paths(s0, vs0, r0, vr0, plans, branch_of, dt, crab, identity, frame_
     xw, yw = np.empty((m_plans, n_part)), np.empty((m_plans, n_part))
     rep = np.zeros((m_plans, n_part), dtype=np.int64)
     new_rep = np.zeros(n_part, dtype=np.int64)
-    near = np.zeros(n_walls, dtype=np.bool_)
+    near = np.empty((n_walls, 4))  # this step's walls near the eyes and targets
+    n_near = 0
     for t in range(horizon):
         for m in range(m_plans):
             for p in range(n_part):
@@ -328,9 +289,12 @@ def phantom_paths(s0, vs0, r0, vr0, plans, branch_of, dt, crab, identity, frame_
             for j in range(n_cars):
                 x_lo, x_hi = min(x_lo, targets[j, t, 0]), max(x_hi, targets[j, t, 0])
                 y_lo, y_hi = min(y_lo, targets[j, t, 1]), max(y_hi, targets[j, t, 1])
+            n_near = 0
             for w in range(n_walls):
-                near[w] = (max(walls[w, 0], walls[w, 2]) >= x_lo and min(walls[w, 0], walls[w, 2]) <= x_hi
-                           and max(walls[w, 1], walls[w, 3]) >= y_lo and min(walls[w, 1], walls[w, 3]) <= y_hi)
+                if (max(walls[w, 0], walls[w, 2]) >= x_lo and min(walls[w, 0], walls[w, 2]) <= x_hi
+                        and max(walls[w, 1], walls[w, 3]) >= y_lo and min(walls[w, 1], walls[w, 3]) <= y_hi):
+                    near[n_near] = walls[w]
+                    n_near += 1
         for m in range(m_plans):
             for p in range(n_part):
                 ex, ey = xw[m, p], yw[m, p]
@@ -341,11 +305,8 @@ def phantom_paths(s0, vs0, r0, vr0, plans, branch_of, dt, crab, identity, frame_
                         if segment_crosses_box(ex, ey, tx, ty, boxes[t, b]):
                             visible = False
                             break
-                    if visible:
-                        for w in range(n_walls):
-                            if near[w] and segment_crosses_wall(ex, ey, tx, ty, walls[w]):
-                                visible = False
-                                break
+                    if visible and crosses_wall(ex, ey, tx, ty, near, n_near):
+                        visible = False
                     seen = visible and holds[p, j]
                     obs[m, p, t, 3 * j] = 1.0 if visible else 0.0
                     obs[m, p, t, 3 * j + 1] = tx if seen else null

@@ -108,7 +108,8 @@ MEMORY = 2.0  # [s] a user out of sight is still predicted this long
 LATERAL_MARGIN = 0.3  # [m] a vehicle this close to the ego's lane (bodies' sides) is in its lane for the headway
 CLEARANCE = (1.0, 0.4)  # [m] (along, across): the gap between bodies the driver keeps
 BRAKING_MARGIN = 1.5  # a road user seen braking is predicted to brake this much harder (it may be braking for what the ego cannot see)
-ZONE_SPEED = 5.0  # [m/s] below this, time in a conflict zone counts as waiting in it
+ZONE_SPEED = 5.0  # [m/s] below this, time in a conflict zone counts as waiting in it ...
+ZONE_SHARE = 0.8  # ... or below this share of the preferred speed where that is lower (a living street's 2.8 m/s)
 ZONE_EASE = 0.5  # [m/s^2] ... unless it is pulling away through it (slowing down no more than this)
 PASSING_TIME = 0.3  # [s] a crossing user's body is kept clear of this long before and after it passes
 INTRUSION = 200.0  # [nats per step] at zero gap inside the clearance (a quadratic in the intrusion depth)
@@ -871,11 +872,13 @@ class TrafficModel:
         return close.any(axis=(0, 2))
 
     def zone_log_prob(self, ss: np.ndarray, vss: np.ndarray, ass: np.ndarray | None = None) -> np.ndarray:
-        """``junction_dwell`` · max(0, 1 - v / ``ZONE_SPEED``) at every step the ego's body (its
-        length about s) overlaps a conflict zone of the route: waiting or crawling inside one costs,
-        driving through does not, and neither does pulling away through it (with the accelerations
+        """``junction_dwell`` · max(0, 1 - v / v_z) at every step the ego's body (its length about
+        s) overlaps a conflict zone of the route, v_z = min(``ZONE_SPEED``, ``ZONE_SHARE`` times the
+        preferred speed): waiting or crawling inside one costs, driving through does not (on a
+        living street whose limit is 2.8 m/s, driving at the limit is not waiting: with 5 m/s the
+        ego stood before such a junction for ever), and neither does pulling away through it (with the accelerations
         ``ass``: the steps from which the path slows down no more than ``ZONE_EASE`` while in a zone
-        and is through at the horizon -- out of every zone, or at ``ZONE_SPEED``).  So the cost gives
+        and is through at the horizon -- out of every zone, or at v_z).  So the cost gives
         no reason to put off entering: without that exemption an ego standing at a zone's edge (a
         red light's line) before a long zone with a tight turn would stand there for ever, as every
         start crawls inside for a while; a path that creeps in and stops pays as before.  Not while a
@@ -887,12 +890,13 @@ class TrafficModel:
             return np.zeros_like(ss)
         half = EGO_LENGTH / 2.0
         inside = np.any((ss[..., None] + half > self.zones[:, 0]) & (ss[..., None] - half < self.zones[:, 1]), axis=-1)
-        cost = np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / ZONE_SPEED, 0.0), 0.0)
+        zone_speed = min(ZONE_SPEED, ZONE_SHARE * self.preferences.speed.mean)  # [m/s] slower is waiting
+        cost = np.where(inside, self.junction_dwell * np.maximum(1.0 - vss / zone_speed, 0.0), 0.0)
         if ass is None:
             return cost
         slows = inside & (ass < -ZONE_EASE)
         slows_later = np.flip(np.logical_or.accumulate(np.flip(slows, axis=-1), axis=-1), axis=-1)
-        through = (vss[..., -1:] >= ZONE_SPEED) | ~inside[..., -1:]
+        through = (vss[..., -1:] >= zone_speed) | ~inside[..., -1:]
         return np.where(through & ~slows_later, 0.0, cost)
 
     def lane_log_prob(self, ys: np.ndarray, ss: np.ndarray | None = None) -> np.ndarray:

@@ -2,6 +2,8 @@
 stop at its edge, keeps to the lane its route turns from and follows lanes that cross its route's
 frame (no simulator needed: the ego's point mass is integrated by hand in the frame)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -69,6 +71,38 @@ def test_the_zone_cost_spares_a_start_through_the_zone_and_not_a_creep_into_it(a
     assert model.zone_log_prob(go_s, go_v, go_a).sum() == 0.0  # pulling away: it is through at the horizon
     assert model.zone_log_prob(creep_s, creep_v, creep_a).sum() < -20.0  # creeping in and stopping: it waits there
     assert model.zone_log_prob(go_s, go_v).sum() < -20.0  # without accelerations: the old per-step cost
+
+
+def test_on_a_living_street_driving_through_a_junction_at_the_limit_is_not_waiting(agent):
+    """A 2.8 m/s limit (SUMO's highway.living_street): the zone's waiting speed is 0.8 of the
+    preferred speed there, not 5 m/s, so driving through at the limit costs nothing and a standing
+    ego pulls away and goes through (at 5 m/s every step in the zone cost, no 4 s horizon got
+    through the junction at the limit, and the ego stood before it for ever: an OSM net of SUMO's)."""
+    model = agent.model
+    model.zones = np.array([[60.0, 75.0]])
+    h = 20
+    v = np.full(h, 2.78)
+    s = 55.0 + 2.78 * DT * np.arange(1, h + 1)
+    assert model.zone_log_prob(s, v).sum() < -20.0  # at the default preferred speed, 2.8 m/s is a crawl
+    model.set_preferred_speed(2.78)
+    assert model.zone_log_prob(s, v).sum() == 0.0
+    assert model.zone_log_prob(s, 0.5 * v).sum() < -10.0  # crawling at half the limit still waits
+    slow = make_agent(agent.model.scenario, 0)
+    frame, zones = EAST, np.array([[40.0, 51.0]])
+    obs_extra = {"conflict_zones": zones}
+    slow.model.set_preferred_speed(2.78)
+    path = []
+    state = (40.0 - EGO_LENGTH / 2.0 - 0.1, 0.0, 0.0, 0.0)
+    for k in range(60):
+        obs = dataclasses.replace(_observe(frame, state, [[0.0, 1.0]], **obs_extra), speed_limit=2.78)
+        if k == 0:
+            slow.reset(obs)
+        action, _ = slow.act(obs)
+        s1, vs, _, r, vr, _ = step_point_mass(state[0], state[1], state[2], state[3], action.acceleration,
+                                              action.lateral_acceleration, DT)
+        state = (float(s1), float(vs), float(r), float(vr))
+        path.append(state)
+    assert path[-1][0] > zones[0, 1] + EGO_LENGTH / 2.0  # through the junction within 12 s
 
 
 def test_a_standing_ego_pulls_away_into_a_long_zone_with_a_tight_turn(agent):

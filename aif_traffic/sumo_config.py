@@ -116,6 +116,11 @@ def vtype_ids(files: SumoFiles) -> set[str]:
     return ids - {""}
 
 
+# attributes of route and additional file elements that name a file SUMO writes: detectors' and
+# meanData's file, a timedEvent's dest (SaveTLSStates...), a calibrator's or a rerouter's output
+WRITING_ATTRIBUTES = ("file", "dest", "output")
+
+
 def check_inputs_only(config: Path) -> None:
     """Raise :class:`ScenarioError` naming the file and the option when ``config`` (a .sumocfg) or
     one of its route or additional files would make SUMO write a file."""
@@ -123,11 +128,15 @@ def check_inputs_only(config: Path) -> None:
     for section in root:
         for option in section:
             tag = str(option.tag)
-            if section.tag == "output" or _writes(tag):
+            if _writes(tag):
                 raise ScenarioError(str(config), f"{section.tag}/{tag}", "a configuration without output options "
                                     "(SUMO would write the file it names outside the run's output folder; name "
                                     "SUMO's outputs in the scenario's world.sumo_options, written beside the run's CSV)",
                                     option.get("value", ""))
+            if section.tag == "output":
+                raise ScenarioError(str(config), f"{section.tag}/{tag}", "a configuration without an <output> section "
+                                    "(its options go with SUMO's outputs, which the scenario's world.sumo_options "
+                                    "name, written beside the run's CSV)", option.get("value", ""))
     for section in root:
         for option in section:
             if option.tag not in INPUT_LISTS:
@@ -136,6 +145,8 @@ def check_inputs_only(config: Path) -> None:
                 if not path.is_file():
                     continue  # read_files names the missing file
                 for element in _parse(path, f"a SUMO {option.tag[:-6]} file").iter():
-                    if "file" in element.attrib:
-                        raise ScenarioError(str(path), f"{element.tag}/file", "inputs only (an element with a file "
-                                            "attribute makes SUMO write that file)", element.get("file"))
+                    for attribute in WRITING_ATTRIBUTES:
+                        if attribute in element.attrib:
+                            raise ScenarioError(str(path), f"{element.tag}/{attribute}", f"inputs only (an element "
+                                                f"with a {attribute} attribute makes SUMO write that file)",
+                                                element.get(attribute))

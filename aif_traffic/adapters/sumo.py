@@ -250,7 +250,9 @@ class SumoWorld(ABC):
         except Exception as err:  # noqa: BLE001 - libsumo raises TraCIException or FatalTraCIError
             self._messages.close()
             what = "sumo-gui to start and connect" if self.run.gui else "a configuration SUMO can load"
-            raise ScenarioError(str(self.config), "", f"{what} ({' '.join(str(err).split())})") from None
+            said = "; ".join(self._messages.errors)  # SUMO's reason (an option this SUMO does not know, ...)
+            raise ScenarioError(str(self.config), "", f"{what} ({' '.join(str(err).split())}"
+                                + (f" SUMO: {said}" if said else "") + ")") from None
         SumoWorld._running, self._started = self, True
         self.traci = traci
         return traci

@@ -7,7 +7,9 @@ Two ways, by connection:
     points descriptor 2 at a temporary file for the length of one call into SUMO (loading, a
     simulation step, closing: the calls that warn) and, as soon as the call returns, gives
     descriptor 2 back and logs what SUMO wrote; Python's own standard error (the CLI's log and
-    progress lines) is untouched between calls.  :func:`capturing` wraps the libsumo module so
+    progress lines) is untouched between calls.  Descriptor 1 likewise: what SUMO prints to the
+    console (a configuration's ``verbose`` or ``duration-log.statistics``) is logged at INFO
+    instead of mixing into the CLI's standard output.  :func:`capturing` wraps the libsumo module so
     that every call of a world that changes the simulation (a step, adding, moving or removing a
     road user, closing; not the getters) is such a call.
 ``file`` (traci: SUMO in its own process, ``--gui`` and ``SumoRun(traci=True)``)  SUMO starts with
@@ -34,6 +36,7 @@ from pathlib import Path
 log = logging.getLogger(__name__)
 WARNING, ERROR = "Warning: ", "Error: "
 STDERR = 2  # the file descriptor SUMO writes its warnings to when it runs in this process
+STDOUT = 1  # ... and its other console output (a configuration's verbose, duration-log.statistics)
 
 
 def parse_messages(text: str) -> list[tuple[int, str]]:
@@ -62,8 +65,10 @@ class SumoMessages:
     def __init__(self, folder: Path | None, stem: str, live: bool = False):
         self.live = live
         self.warnings = 0  # logged so far
+        self.errors: list[str] = []  # SUMO's errors so far (each also logged at DEBUG)
         if live:
             self._sink = tempfile.TemporaryFile()  # no name: nothing left behind in any folder
+            self._out_sink = tempfile.TemporaryFile()
             self.path = None
             return
         if folder is not None:
@@ -85,31 +90,47 @@ class SumoMessages:
             yield
             return
         sys.stderr.flush()  # what Python had written stays Python's
-        saved = os.dup(STDERR)
+        sys.stdout.flush()
+        saved, saved_out = os.dup(STDERR), os.dup(STDOUT)
         os.dup2(self._sink.fileno(), STDERR)
+        os.dup2(self._out_sink.fileno(), STDOUT)  # SUMO's console output is not the CLI's (its --json, its paths)
         try:
             yield
         finally:
             os.dup2(saved, STDERR)
+            os.dup2(saved_out, STDOUT)
             os.close(saved)
+            os.close(saved_out)
             self._drain()
 
-    def _drain(self) -> None:
-        """Log what the sink holds, and empty it."""
-        fd = self._sink.fileno()
+    @staticmethod
+    def _take(sink) -> str:
+        """What ``sink`` holds, emptied."""
+        fd = sink.fileno()
         size = os.fstat(fd).st_size
         if not size:
-            return
+            return ""
         os.lseek(fd, 0, os.SEEK_SET)
         text = os.read(fd, size).decode(errors="replace")
         os.ftruncate(fd, 0)
         os.lseek(fd, 0, os.SEEK_SET)
-        self._log(text)
+        return text
+
+    def _drain(self) -> None:
+        """Log what the sinks hold (SUMO's standard output at INFO, line by line), and empty them."""
+        text = self._take(self._sink)
+        if text:
+            self._log(text)
+        for line in self._take(self._out_sink).splitlines():
+            if line.strip():
+                log.info("SUMO: %s", line.strip())
 
     def _log(self, text: str) -> None:
         for level, message in parse_messages(text):
             log.log(level, "SUMO: %s", message)
             self.warnings += level == logging.WARNING
+            if level == logging.DEBUG:
+                self.errors.append(message)
 
     def close(self) -> int:
         """Log what is left (the error log, after the simulation closed) and delete the sink or
@@ -117,6 +138,7 @@ class SumoMessages:
         if self.live:
             self._drain()
             self._sink.close()
+            self._out_sink.close()
             return self.warnings
         try:
             text = self.path.read_text(errors="replace")

@@ -277,3 +277,23 @@ def test_sumo_messages_parse_with_their_continuation_lines():
     text = "Warning: Teleporting vehicle 'a'; waited too long\n (wrong lane), lane='e_0'.\nError: gone.\n"
     assert parse_messages(text) == [(logging.WARNING, "Teleporting vehicle 'a'; waited too long (wrong lane), "
                                      "lane='e_0'."), (logging.DEBUG, "gone.")]
+
+
+def test_sumos_console_output_goes_to_the_log_not_to_the_clis_stdout(tmp_path, caplog, capfd):
+    """A user's configuration asking SUMO to be verbose and to print its statistics (as SUMO's
+    own example configurations do): under libsumo SUMO prints them to the process's stdout; they
+    reach the log at INFO, and the CLI's stdout keeps only its own lines."""
+    config = _config_with_a_warning(tmp_path)
+    config.write_text(config.read_text().replace("</configuration>", '    <report>\n        <verbose value="true"/>\n'
+                                                 '        <duration-log.statistics value="true"/>\n    </report>\n'
+                                                 "</configuration>"))
+    with caplog.at_level(logging.INFO, logger="aif_traffic.adapters"):
+        status = main(["run", str(PEDESTRIAN), "--out", str(tmp_path / "out"), "--set", f'world.sumo_config="{config}"',
+                       *_sets(SHORT)])
+    assert status == 0
+    out, _ = capfd.readouterr()
+    lines = out.splitlines()
+    assert lines[0].endswith("seed0.csv") and all(line.startswith("  ") for line in lines[1:]), out
+    info = [r.getMessage() for r in caplog.records if r.name == "aif_traffic.adapters.sumo_messages"
+            and r.levelno == logging.INFO]
+    assert any("Loading net-file" in m for m in info) and any("Statistics" in m for m in info), info

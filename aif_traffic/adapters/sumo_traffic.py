@@ -330,7 +330,12 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         stop), and the ego took the gap in front of it."""
         curvature, turn = self._curvature(u), self._turn_left(u)
         if u.lane.startswith(":") and u.key.startswith("vehicle:"):  # in a junction: the rest of its turn, its mean curvature
-            kappa, angle = lane_bend(self.net, u.lane, self._curvatures, u.position)
+            # from its body's centre, half its length behind the front bumper SUMO gives the lane
+            # position of: the prediction turns from the body's heading, which lags the lane's at
+            # the front by (L/2)/R in a turn of radius R (0.7 rad in a tight right turn on red,
+            # which put a turning car's predicted path through a waiting ego)
+            centre = max(u.position - float(u.box[0, 2]) / 2.0, 0.0)
+            kappa, angle = lane_bend(self.net, u.lane, self._curvatures, centre)
             return kappa, angle, 0.0
         if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
             return curvature, turn, 0.0

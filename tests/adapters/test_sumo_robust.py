@@ -135,6 +135,39 @@ def test_a_car_on_a_straight_lane_is_told_the_turn_its_route_takes_at_the_juncti
         world.close()
 
 
+def test_a_car_in_a_junction_turn_is_predicted_out_along_the_lane_it_turns_into(two_lanes):
+    """While a SUMO car turns left through B1, the turn it is told it still has is measured from
+    its body's centre, not its front bumper: its heading plus that turn is near the heading of
+    the lane it turns into (within 0.3 rad at every step in the junction, 0.2 on average; from the
+    front, 0.47 and 0.32: it fell short by about half its length over the turn's radius, and the
+    prediction of a car turning right on red crossed a waiting ego's place).  What is left is the
+    internal lane's first segment, which SUMO does not align with the lane before it."""
+    from aif_traffic.records import Action
+
+    world = _grid_world(two_lanes, "turning")
+    try:
+        world.reset(0)
+        tr = world.traci
+        tr.route.add("left", ["A1B1", "B1B2"])
+        tr.vehicle.add("turner", "left", departPos="60", departLane="1", departSpeed="6")
+        out = np.asarray(world.net.getLane("B1B2_0").getShape(), dtype=float)
+        exit_heading = float(np.arctan2(*(out[1] - out[0])[::-1]))
+        errors = []
+        for _ in range(40):
+            world.step(Action(acceleration=-1.0, lateral_acceleration=0.0))
+            users = {u.key: u for u in world._users}
+            car = users.get("vehicle:turner")
+            if car is None or not car.lane.startswith(":"):
+                continue
+            told = world._road_user(car, 0.0)
+            end = told.heading + np.sign(told.curvature) * told.turn  # where its predicted turn ends
+            errors.append(abs((end - exit_heading + np.pi) % (2.0 * np.pi) - np.pi))
+        assert len(errors) >= 3, errors  # it was in the junction for some steps
+        assert max(errors) < 0.3 and np.mean(errors) < 0.2, errors  # from the front: 0.47 and 0.32
+    finally:
+        world.close()
+
+
 def test_a_driver_without_lanes_changes_lanes_where_its_frame_does_over_a_short_window(two_lanes):
     """The frame of the occlusion and time-sharing worlds (change = LANE_CHANGE): along B1B0, where
     the route moves from lane 0 to lane 1, its centre line moves over within LANE_CHANGE m about

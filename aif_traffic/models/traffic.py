@@ -125,6 +125,8 @@ SWERVE = 3.0  # [nats per step] at 0.1 m beyond LANE_TOLERANCE while keeping lan
 CENTRE_DEADBAND = 0.1  # [m], [m/s] closer to the lane centre and slower across it the ego is settled (no return planned)
 CENTRE_OMEGA = 1.5  # [rad/s] of the candidate plans' return to the lane centre (settled in about 3 s)
 PEDESTRIAN_EXTENT = 1.0  # [m] a road user's body no longer and no wider than this is a pedestrian's to the driver
+FOLLOWER_DECEL = 4.5  # [m/s^2] SUMO's drivers' default deceleration: a follower that can stop for the ego at this does
+FOLLOW_GAP = 2.5  # [m] ... this far behind it (SUMO's default minGap)
 CREEP_SPEED = 1.5  # [m/s] of the candidate plans that edge forward into view of a site
 
 
@@ -157,6 +159,7 @@ class TrafficModel:
         # the ego's kinematics as the world's: on SUMO a car's (no sideways slide standing), on highway-env a point mass
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
+        self.followers_stop = w.backend == "sumo"  # SUMO's drivers behind the ego brake for it (followers_braking)
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -604,6 +607,32 @@ class TrafficModel:
             return Rollout(log_preference=log_pref, observations=obs)
         return Rollout(log_preference=log_pref, epistemic=np.zeros((m, h)))
 
+    def followers_braking(self, particles: np.ndarray, slots: np.ndarray, valid: np.ndarray,
+                          ax: np.ndarray) -> np.ndarray:
+        """On SUMO, a vehicle seen behind the ego in its lane going its way (within 30 degrees of
+        the route's heading where it is), which can stop ``FOLLOW_GAP`` behind the ego's place now
+        at no more than ``FOLLOWER_DECEL``, is predicted to brake so (or harder, as it is seen
+        braking): SUMO's drivers follow without collision a leader that brakes no harder than
+        their own deceleration (Krauss; 4.5 m/s² and a 2.5 m gap by default), and the ego never
+        goes back.  Predicted at its own speed instead, a car 12 m behind made every stop a
+        rear-end collision and the ego ran a red light, and one 65 m behind pushed it out of the
+        lane its route turns from (SUMO's Ingolstadt net, a netgenerate grid).  A follower too
+        close or too fast to stop so keeps its prediction.  Slots (P, S, C), valid (P, S), ax
+        (P, S) [m/s^2] -> ax with the followers' braking."""
+        ids = slots[..., ID]
+        vehicle = (np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (ids >= 0.0)
+        if not vehicle.any():
+            return ax
+        sr = self.frame.to_frame_points(np.stack([slots[..., UX], slots[..., UY]], axis=-1)).reshape(slots.shape[:2] + (2,))
+        along = np.cos(slots[..., UHD] - self.frame.to_world(sr[..., 0], 0.0)[2]) > np.cos(np.radians(30.0))
+        s_ego, r_ego = float(particles[0, X]), float(particles[0, Y])
+        room = s_ego - sr[..., 0] - (EGO_LENGTH + slots[..., ULEN]) / 2.0 - FOLLOW_GAP  # [m] to stop in
+        speed = np.hypot(slots[..., UVX], slots[..., UVY])
+        need = speed * speed / (2.0 * np.maximum(room, 1e-6))  # [m/s^2] to stop there
+        follows = (vehicle & along & (np.abs(sr[..., 1] - r_ego) < self.lane_width / 2.0) & (room > 0.0)
+                   & (speed > WALKING) & (need <= FOLLOWER_DECEL))
+        return np.where(follows, np.minimum(ax, -need), ax)
+
     def user_paths(self, particles: np.ndarray, h: int, contingent: bool):
         """What a rollout needs that no plan changes: the pedestrians' paths at the sites
         (:meth:`pedestrian_paths`, None without sites), the live slots (P, S', C) and their
@@ -631,6 +660,8 @@ class TrafficModel:
         preds = None
         if np.any(valid):
             braking = np.where(s[..., UAX] < 0.0, BRAKING_MARGIN * s[..., UAX], s[..., UAX])  # a braking user may brake harder
+            if self.followers_stop:
+                braking = self.followers_braking(particles, s, valid, braking)
             preds = self.predict(s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], braking,
                                  s[..., UHD], s[..., UK], h, s[..., UTURN], s[..., UBEND])  # (P, S, H) x, y, vx, vy, heading
             *paths, s, valid = self.pedestrians_may_stop(*preds, s, valid)

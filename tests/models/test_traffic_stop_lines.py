@@ -1,5 +1,7 @@
 """The traffic model reads a red stop line ahead as a standing body (no simulator needed)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -92,3 +94,36 @@ def test_a_red_line_in_the_way_stops_the_pull_away_exemption_of_the_conflict_zon
     assert not agent.model.stopping
     condition([[80.0, 0.0], [152.0, 1.0]])  # red only at the zone after the next: no reason to hold back here
     assert not agent.model.stopping
+
+
+def test_on_sumo_the_driver_stops_at_a_red_line_with_a_car_close_behind_it():
+    """A car 12.5 m behind at the ego's speed, 10 m before a red line (SUMO's Ingolstadt net): predicted at its own speed,
+    every stop was a rear-end collision and the ego ran the red; on SUMO a follower that can stop
+    behind the ego at SUMO's deceleration is predicted to, and the ego stops at the line (the
+    follower, driven here as a simple car-follower, stops behind it without contact)."""
+    from aif_traffic.records import RoadUser
+
+    scenario = scenario_from_dict({"name": "follower", "model": "traffic", "duration": 4.0, "world": {"backend": "sumo"}})
+    agent = make_agent(scenario, 0)
+    s, v, sf, vf = 67.5, 6.0, 55.0, 6.0  # 10 m before the line at 6 m/s; the follower's centre 12.5 m behind
+    lines = [[80.0, 1.0]]
+
+    def observe():
+        x, y, _ = FRAME.to_world(sf, 0.0)
+        car = RoadUser(id=7, kind="car", x=float(x), y=float(y), heading=0.0, vx=vf, vy=0.0, ax=0.0, length=5.0,
+                       width=1.8)
+        return dataclasses.replace(_observe(s, v, lines), road_users=(car,))
+
+    agent.reset(observe())
+    gaps = []
+    for _ in range(60):  # 12 s
+        action, _ = agent.act(observe())
+        v_new = max(v + action.acceleration * 0.2, 0.0)
+        s, v = s + 0.5 * (v + v_new) * 0.2, v_new
+        gap = s - sf - EGO_LENGTH  # bumper to bumper
+        vf_new = min(6.0, max(0.0, (gap - 2.5) / 1.0), vf + 2.6 * 0.2)  # keeps 1 s and 2.5 m behind the ego
+        vf_new = max(vf_new, vf - 4.5 * 0.2)
+        sf, vf = sf + 0.5 * (vf + vf_new) * 0.2, vf_new
+        gaps.append(s - sf - EGO_LENGTH)
+    assert v < 0.2 and s + EGO_LENGTH / 2.0 < 80.0  # stopped before the line
+    assert min(gaps) > 0.0  # and the follower stopped behind it

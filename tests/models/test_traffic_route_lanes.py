@@ -2,8 +2,6 @@
 stop at its edge, keeps to the lane its route turns from and follows lanes that cross its route's
 frame (no simulator needed: the ego's point mass is integrated by hand in the frame)."""
 
-import dataclasses
-
 import numpy as np
 import pytest
 
@@ -33,11 +31,11 @@ def agent():
                                           "world": {"backend": "sumo"}}), 0)
 
 
-def _observe(frame, state, lanes, **extra) -> Observation:
+def _observe(frame, state, lanes, speed_limit: float = 13.9, **extra) -> Observation:
     s, vs, r, vr = state
     x, y, _ = frame.to_world(s, r)
     return Observation(t=0.0, x=float(x), y=float(y), heading=0.0, speed=vs, vx=vs, vy=vr, ax=0.0, ay=0.0,
-                       lanes=np.asarray(lanes, dtype=float), lane_width=3.2, speed_limit=13.9, route=frame,
+                       lanes=np.asarray(lanes, dtype=float), lane_width=3.2, speed_limit=speed_limit, route=frame,
                        frame_pose=FramePose(s=s, vs=vs, as_=0.0, r=r, vr=vr, ar=0.0), **extra)
 
 
@@ -88,20 +86,10 @@ def test_on_a_living_street_driving_through_a_junction_at_the_limit_is_not_waiti
     assert model.zone_log_prob(s, v).sum() == 0.0
     assert model.zone_log_prob(s, 0.5 * v).sum() < -10.0  # crawling at half the limit still waits
     slow = make_agent(agent.model.scenario, 0)
-    frame, zones = EAST, np.array([[40.0, 51.0]])
-    obs_extra = {"conflict_zones": zones}
     slow.model.set_preferred_speed(2.78)
-    path = []
-    state = (40.0 - EGO_LENGTH / 2.0 - 0.1, 0.0, 0.0, 0.0)
-    for k in range(60):
-        obs = dataclasses.replace(_observe(frame, state, [[0.0, 1.0]], **obs_extra), speed_limit=2.78)
-        if k == 0:
-            slow.reset(obs)
-        action, _ = slow.act(obs)
-        s1, vs, _, r, vr, _ = step_point_mass(state[0], state[1], state[2], state[3], action.acceleration,
-                                              action.lateral_acceleration, DT)
-        state = (float(s1), float(vs), float(r), float(vr))
-        path.append(state)
+    zones = np.array([[40.0, 51.0]])
+    path = _drive(slow, EAST, (40.0 - EGO_LENGTH / 2.0 - 0.1, 0.0, 0.0, 0.0), 60, lambda s: ([[0.0, 1.0]], {}),
+                  conflict_zones=zones, speed_limit=2.78)
     assert path[-1][0] > zones[0, 1] + EGO_LENGTH / 2.0  # through the junction within 12 s
 
 

@@ -1,7 +1,8 @@
 """Issue 14's check on every shipped SUMO world of the traffic model, seed by seed.
 
-For each scenario (``scenarios/traffic/*_sumo.toml``: the netgenerate grid, spider and random
-nets and the hand-written bus-stop junction) and seed, one full run, and per run:
+For each scenario (``scenarios/traffic/*_sumo.toml``: the netgenerate grid, with and without its
+corner buildings, spider and random nets and the hand-written bus-stop junction) and seed, one
+full run, and per run:
 
 - ``error``: the run's exception in one line ("" none: no traceback);
 - ``reached``: the ego reached its route's end -- its front within ``REACH_MARGIN`` m of the end
@@ -55,7 +56,7 @@ from aif_traffic.runner import run_episode
 from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
-WORLDS = ("grid_sumo", "spider_sumo", "random_sumo", "bus_stop_sumo")
+WORLDS = ("grid_sumo", "grid_buildings_sumo", "spider_sumo", "random_sumo", "bus_stop_sumo")
 REACH_MARGIN = 3.0  # [m] the ego's front this close to its route's end has reached it
 TOLERANCE = 0.5  # [m] from the lane's centre
 
@@ -208,7 +209,7 @@ def table(runs: list[Run]) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (default 5)")
-    parser.add_argument("--only", nargs="*", default=list(WORLDS), help="scenario stems (default: all four)")
+    parser.add_argument("--only", nargs="*", default=list(WORLDS), help="scenario stems (default: every shipped SUMO traffic world)")
     parser.add_argument("--json", action="store_true", help="raw per-run records instead of the table")
     parser.add_argument("--no-controls", action="store_true", help="skip the control runs of SUMO without the ego's driver")
     args = parser.parse_args()

@@ -645,13 +645,17 @@ class TrafficModel:
         particles, so the result is kept for the particles (compared by value) and horizon it
         was made for, until the next observation (:meth:`condition`) changes what they mean."""
         key = self._paths_key
-        if (key is not None and key[0] == self._epoch and key[1] == h and key[2].shape == particles.shape
+        if not (key is not None and key[0] == self._epoch and key[1] == h and key[2].shape == particles.shape
                 and np.array_equal(key[2], particles)):
-            peds, s, valid, preds, sight = self._paths
-            if contingent and sight is False:  # first asked for by a contingency policy
-                sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
-                self._paths = (peds, s, valid, preds, sight)
-            return peds, s, valid, preds, sight
+            self._paths_key, self._paths = (self._epoch, h, particles.copy()), self._plan_free_paths(particles, h)
+        peds, s, valid, preds, sight = self._paths
+        if contingent and sight is False:  # first asked for by a contingency policy (open loop needs none)
+            sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
+            self._paths = (peds, s, valid, preds, sight)
+        return peds, s, valid, preds, sight
+
+    def _plan_free_paths(self, particles: np.ndarray, h: int) -> tuple:
+        """:meth:`user_paths` worked out, the hidden cars' sight not yet (False)."""
         peds = self.pedestrian_paths(particles, h) if self.n_sites else None
         s = self._slots(particles)  # (P, S, C)
         live = np.flatnonzero((s[..., VALID] > 0.0).any(axis=0))  # only the slots some particle holds
@@ -668,11 +672,7 @@ class TrafficModel:
             heading = float(self.frame.to_world(particles[0, X], 0.0)[2])  # [rad] the route's at the ego
             *paths, s, valid = self.vehicles_may_go_on(tuple(paths), s, valid, h, heading)
             preds = tuple(paths)
-        sight = False  # not worked out yet (open loop needs none)
-        if contingent:
-            sight = None if preds is None else self.phantom_sight(s, preds[0], preds[1], preds[4], valid)
-        self._paths_key, self._paths = (self._epoch, h, particles.copy()), (peds, s, valid, preds, sight)
-        return peds, s, valid, preds, sight
+        return peds, s, valid, preds, False
 
     @staticmethod
     def pedestrians_may_stop(ux, uy, uvx, uvy, uh, slots, valid):
@@ -728,7 +728,8 @@ class TrafficModel:
         there (:meth:`site_observation`, and :meth:`phantom_observation` of the hidden cars of
         ``sight``, :meth:`phantom_sight`); on a straight road (the identity frame) with sites, no
         hidden car and ``planner.compiled`` the fused loop :func:`traffic_kernel.site_paths` does the
-        same, and without sites but with hidden cars, in any frame, :func:`traffic_kernel.phantom_paths`.  Returns s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied
+        same, and without sites but with hidden cars, in any frame, :func:`traffic_kernel.phantom_paths`.
+        Returns s, vs, as (realised), r, vr (M, P, H) in the lane frame, the actions applied
         (M, P, H, 2), the observations (M, P, H, 3K + 3J) and the groups (M, P, H) int."""
         m, _, h, _ = tree.shape
         p = particles.shape[0]

@@ -1,7 +1,7 @@
 """A run as SUMO fcd-output XML (``aif-traffic export-fcd``), for sumolib and SUMO's trajectory tools.
 
 One ``<timestep time="t">`` per row of the trajectory CSV; in it the ego (``<vehicle id="ego"
-type="ego">``) and, where the run recorded them (``<stem>.road_users.csv``: traffic runs and SUMO
+type="ego">``; not once it has arrived at its route's end on SUMO, ``arrived``: it has left SUMO) and, where the run recorded them (``<stem>.road_users.csv``: traffic runs and SUMO
 Scenario 1 runs), the other road users in sensor range at that step: cars, trucks, buses and bicycles as ``<vehicle>``
 (``type`` their kind), pedestrians as ``<person>``.  Attributes are in the order SUMO 1.28 writes
 them (sumolib's ``parse_fast`` needs that order): vehicles ``id x y angle type speed pos lane
@@ -139,7 +139,8 @@ def fcd_xml(csv_path: str | Path) -> str:
              f'<fcd-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="{SCHEMA}">']
     for row in rows:
         lines.append(f'    <timestep time="{_num(row["t"])}">')
-        lines.append(_ego(row, offset, along))
+        if not row.get("arrived", 0.0) > 0.5:  # an arrived ego has left SUMO (traffic runs on SUMO)
+            lines.append(_ego(row, offset, along))
         step_users = users.get(int(row["step"]), [])
         lines += [_road_user(u, offset) for u in step_users if u["kind"] not in PERSON_KINDS]
         lines += [_road_user(u, offset) for u in step_users if u["kind"] in PERSON_KINDS]

@@ -148,6 +148,7 @@ TRAFFIC = ModelKind(
     bench_estimators=("exact",),
     highway_world="aif_traffic.adapters.highway_traffic:TrafficWorld",
     truth_columns=BASE_TRUTH + ("lead_gap", "lead_speed", "collided_with", "s", "r", "lane_centre", "red_light"),
+    sumo_truth_columns=("arrived",),  # SUMO's ego leaves the net at its route's end; highway-env's drives on
 )
 
 KINDS: dict[str, ModelKind] = {k.name: k for k in (OCCLUSION, TIMESHARING, TRAFFIC)}

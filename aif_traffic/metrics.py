@@ -268,7 +268,8 @@ def traffic_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
     mean_speed and min_speed [m/s], progress (distance along the route [m]: along x on a straight
     road), lane_changes (changes of the nearest lane centre by more than half ``world.lane_width``),
     lane_exit (left the road), red_lights (steps in which the ego's front crossed the stop line of a
-    red light), conflict (a pedestrian in the ego's path within the conflict reach);
+    red light), on SUMO (rows with ``arrived``) arrival_time (the first t at which the ego had
+    arrived at its route's end [s], NaN: it did not), conflict (a pedestrian in the ego's path within the conflict reach);
     with pedestrian sites also resolve_time (first t with every site in sight [s]) and min_ped_gap
     (smallest distance between the ego's body and a pedestrian's still in its path [m])."""
     col = lambda name: np.array([np.nan if r[name] is None else r[name] for r in rows], dtype=float)  # noqa: E731
@@ -296,6 +297,9 @@ def traffic_metrics(rows: list[dict], scenario: Scenario) -> dict[str, float]:
         "min_speed": float(np.min(speed)),
         "conflict": bool(np.any(col("conflict") > 0.5)),
     }
+    if "arrived" in rows[0]:
+        arrived = col("arrived") > 0.5
+        out["arrival_time"] = float(col("t")[arrived][0]) if arrived.any() else math.nan
     if scenario.world.pedestrian_sites:
         gaps = col("ped_gap")
         out["resolve_time"] = _first_time(col("t"), col("ped_observed") > 0.5)

@@ -133,6 +133,7 @@ class GroundTruth:
     r: float = NAN  # [m] left of the route's centre line (y on a straight road along x)
     lane_centre: float = NAN  # [m] the r of the nearest lane centre (which lane the ego is in)
     red_light: bool = False  # the ego's front crossed the stop line of a red light during the step (traffic worlds)
+    arrived: bool = False  # the ego reached its route's end and left the simulation (SUMO traffic world; latched)
 
     def as_dict(self) -> dict:
         """The fields by name (the trajectory CSV's truth columns)."""

@@ -23,7 +23,11 @@ drives at its lane position and how far that lane still turns (``RoadUser.turn``
 or, for a vehicle on a straight lane, the turn its route takes at the junction ahead and where it
 begins (``RoadUser.bend_at``: what its blinker shows).  Traffic lights on the route are seen (``Observation.stop_lines``: the stop line's s and
 its state for the route's connection), and so is the route's end, a stop line that is always red:
-the ego stops at its destination rather than drive off the net.
+the ego stops at its destination rather than drive off the net.  Once its front is within
+``ARRIVAL_GAP`` of that end the ego has **arrived**: it leaves SUMO, as SUMO's own vehicles do
+at the end of their routes (``arrived`` in the CSV from that step on), and from then on nothing
+can touch it -- SUMO's cars may drive where it stood, and a junction's traffic may sweep past the
+end of its lane.  Our point mass stays where it stopped.
 
 The approaches to the route (:mod:`aif_traffic.adapters.sumo_approaches`: the other connections'
 lanes that cross or merge into it at its junctions, traced upstream) are seen as on highway-env
@@ -35,8 +39,8 @@ where the ego's own light there is red while it is before its stop line); the
 walls of the buildings within ``SENSOR_RANGE`` are in ``Observation.walls``, for the driver's own
 predictions of what it will see.
 
-Contact is :class:`~aif_traffic.adapters.sumo.SumoWorld`'s: SUMO's collision report of the ego or
-our box check at 3 frames per step against every SUMO body near it; the first latches
+Contact is :class:`~aif_traffic.adapters.sumo.SumoWorld`'s until the ego arrives: SUMO's collision
+report of the ego or our box check at 3 frames per step against every SUMO body near it; the first latches
 ``collision``, ``contact_speed`` and ``collided_with`` (the kind of the other), and the ego stops.
 A red light run (``red_light`` in the CSV) is a step in which the ego's front crossed the stop
 line of a light that was red when the step began.
@@ -75,6 +79,7 @@ INSERTION_WAIT = 60.0  # [s] SUMO may take to find room for the ego at its start
 LANE_AHEAD_SAMPLES = 16  # Observation.lane_ahead reaches 16 x 5 m = 80 m ahead (a 4 s horizon at 20 m/s)
 CREEP = 0.1  # [m/s] below this forward speed the ego's heading is its body's (no direction of travel)
 STRAIGHT = 0.1  # [rad] a lane that turns less than this to its end is straight: the turn it leads into is the one ahead
+ARRIVAL_GAP = 2.0  # [m] the ego's front this close to its route's end has arrived (it stops 1 m before that stop line)
 NAN = float("nan")
 log = logging.getLogger(__name__)
 
@@ -182,6 +187,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         self._occluders, self._removed = [], set()
         self._add_ego()
         self._collided, self.collided_with, self.contact_speed = False, "", None
+        self._arrived = False
         self._init_state(seed)
         self._insert_ego()
         traci.vehicle.setSpeedMode(EGO, 0)
@@ -255,7 +261,15 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         return travel, vs * c - vr * sn, vs * sn + vr * c, a_s * c - a_r * sn, a_s * sn + a_r * c
 
     def _place(self) -> None:
-        """Impose the ego's pose on SUMO (its front bumper, SUMO's angle) and its speed."""
+        """Impose the ego's pose on SUMO (its front bumper, SUMO's angle) and its speed -- or, once
+        its front is within ``ARRIVAL_GAP`` of its route's end, take it out of SUMO: it has arrived."""
+        if self._arrived:
+            return
+        if self.state[0] + EGO_LENGTH / 2.0 >= self.route.end - ARRIVAL_GAP:
+            self._arrived = True
+            self.traci.vehicle.remove(EGO)
+            log.info("the ego arrived at the end of its route at t = %.1f s and left SUMO", self.t)
+            return
         x, y, heading, speed = self._pose()
         fx, fy = x + EGO_LENGTH / 2.0 * math.cos(heading), y + EGO_LENGTH / 2.0 * math.sin(heading)
         self.traci.vehicle.moveToXY(EGO, "", 0, fx, fy, 90.0 - math.degrees(heading), keepRoute=KEEP_ROUTE)
@@ -270,6 +284,11 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
                 if math.hypot(u.box[0, 0] - x, u.box[0, 1] - y) <= CONTACT_RADIUS}
 
     def _check_contact(self, reported: bool) -> None:
+        """:meth:`SumoWorld._check_contact` while the ego is in SUMO; after it arrived nothing
+        can touch it (it is no longer on the road); the step's road users are read all the same."""
+        if self._arrived:
+            self._read_users()
+            return
         touching = self._collided
         super()._check_contact(reported)
         if self._collided and not touching:
@@ -475,13 +494,14 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         s, _, r, _ = (float(v) for v in self.state)
         x, y, _, speed = self._pose()
         heading, vx, vy, ax, ay = self._kinematics()
-        gap, lead_speed = self.lead()
+        gap, lead_speed = self.lead() if not self._arrived else (NAN, NAN)  # nothing leads an ego that has left
         centre = float(lanes[np.argmin(np.abs(lanes[:, 0] - r)), 0]) if lanes.shape[0] else NAN
         return GroundTruth(
             x=x, y=y, heading=heading, speed=speed, vx=vx, vy=vy, ax=ax, ay=ay,
             lane_exit=self._off_road(r, lanes, self._half_width(width)), collision=bool(self._collided),
             contact_speed=self._contact_speed_or_nan(), lead_gap=gap, lead_speed=lead_speed,
-            collided_with=self.collided_with, s=s, r=r, lane_centre=centre, red_light=self.red_lights.last)
+            collided_with=self.collided_with, s=s, r=r, lane_centre=centre, red_light=self.red_lights.last,
+            arrived=self._arrived)
 
     # -- records for the animation (read-only views of the true road) ---------------------------
     def road_users_truth(self) -> tuple[RoadUser, ...]:

@@ -164,6 +164,40 @@ def test_it_stops_behind_a_sumo_car_that_brakes_to_a_stop(bare):
     assert truths[-1].speed < 0.1 and truths[-1].s - truths[-10].s < 0.5  # at rest behind it
 
 
+def test_at_its_route_s_end_the_ego_arrives_and_leaves_sumo_as_sumo_s_cars_do(bare):
+    """The ego stops at its route's end (a stop line); once its front is within ARRIVAL_GAP of it
+    it has arrived: it leaves SUMO (``arrived`` latched from then on), and a SUMO car following it
+    on the same route drives through its place to the same end and arrives in turn, instead of
+    queueing behind a car parked at the end of the lane (nothing can touch an arrived ego)."""
+    from aif_traffic.adapters.sumo_traffic import ARRIVAL_GAP, EGO
+
+    scenario = _scenario(bare, RIGHT_TURN, "duration=40.0")
+    world = make_world(scenario)
+    arrivals: dict[str, float] = {}
+
+    def follow(world, k):
+        tr = world.traci
+        if k == 10:
+            tr.vehicle.add("follower", EGO_ROUTE, typeID="DEFAULT_VEHTYPE", depart="now", departPos="0", departSpeed="5")
+        for vid in tr.simulation.getArrivedIDList():
+            arrivals.setdefault(vid, world.t)
+
+    try:
+        steps = _drive(world, scenario, each_step=follow)
+        end = world.route.end
+    finally:
+        world.close()
+    truths = [t for _, t in steps]
+    arrived = np.array([t.arrived for t in truths])
+    first = int(np.argmax(arrived))
+    assert arrived.any() and arrived[first:].all()  # latched
+    assert end - (truths[first].s + EGO_LENGTH / 2.0) <= ARRIVAL_GAP < end - (truths[first - 1].s + EGO_LENGTH / 2.0)
+    assert "follower" in arrivals and arrivals["follower"] > steps[first][0].t  # it drove on through the ego's place
+    assert EGO not in arrivals  # taken out by the world, not arrived by SUMO's own model
+    assert not any(t.collision for t in truths) and truths[-1].speed < 0.1
+    assert all(math.isnan(t.lead_gap) for t in truths[first:])
+
+
 def test_it_sees_sumo_vehicles_and_persons_and_not_through_another_vehicle(bare):
     """Two cars standing in the ego's lane one behind the other: the near one is a road user of
     the observation (with SUMO's pose, in the road frame), the far one is hidden behind it; a person

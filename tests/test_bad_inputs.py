@@ -333,6 +333,24 @@ def test_bad_sumo_configs(tmp_path, capsys, edit, needle):
     assert not Path("/tmp/aif_escape.xml").exists()
 
 
+@pytest.mark.parametrize("options,needle", [
+    ('<gui_only><osg-view value="true"/></gui_only>', "gui_only/osg-view: expected an option the installed SUMO"),
+    ('<processing><time-to-teleprot value="-1"/></processing>', "processing/time-to-teleprot"),
+    ('<gui_only><start value="true"/><delay value="50"/></gui_only>', ""),  # sumo-gui's own options pass, as sumo reads them
+], ids=["osg_view", "misspelt", "gui_options_pass"])
+def test_validate_reads_the_config_s_options_as_sumo_does(tmp_path, capsys, options, needle):
+    """``validate`` lets the installed SUMO read the .sumocfg's options: one it does not know is
+    one line naming the file and the option (before, validate said ok and the run failed)."""
+    pytest.importorskip("libsumo")
+    config = _sumo_copy(tmp_path, _edit("occlusion.sumocfg", "</configuration>", options + "</configuration>"))
+    status = main(["validate", str(SCENARIOS / "occlusion_pedestrian_sumo.toml"), "--set",
+                   f'world.sumo_config="{config}"'])
+    if not needle:
+        assert status == 0, capsys.readouterr().err
+        return
+    _check(capsys, status, 2, f"{config}: {needle}")
+
+
 def test_the_corpus_has_at_least_sixty_more_bad_inputs():
     n = len(FILES) + len(SETS) + len(OPTIONS) + 3 * len(CSVS) + 2 * len(SIDECARS) + len(SUMO) + 3
     assert n >= 60 + 40  # beyond the 40 files of tests/data/bad_scenarios

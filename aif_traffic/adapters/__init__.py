@@ -51,13 +51,22 @@ def _check_backend(scenario: Scenario, name: str) -> None:
 
 def check_world(scenario: Scenario, backend: str | None = None) -> WorldCheck:
     """Check what the world of ``scenario`` on ``backend`` reads besides the scenario file, without
-    starting it (SUMO: the configuration's files and the ego's route against the network).
+    starting it (SUMO: the configuration's files and the ego's route against the network, and the
+    configuration's options read by the installed SUMO, :func:`sumo_options.check_config_options`).
     Raises :class:`ScenarioError` on the first problem; returns the scenario as the world runs it
     (``world.pedestrian_sites = "from_crossings"``: the sites it takes from the net, by the world's
     own code) and the warnings, one line each (:class:`~aif_traffic.adapters.base.WorldCheck`)."""
     name = backend or scenario.world.backend
     _check_backend(scenario, name)
-    return _sumo_world_class(scenario).check(scenario) if name == "sumo" else WorldCheck(scenario)
+    if name != "sumo":
+        return WorldCheck(scenario)
+    from aif_traffic.adapters.sumo_net import find_config
+    from aif_traffic.adapters.sumo_options import check_config_options
+
+    world = _sumo_world_class(scenario)
+    checked = world.check(scenario)
+    check_config_options(find_config(scenario, world.default_config))  # the .sumocfg's options, read by SUMO itself
+    return checked
 
 
 def check_run(scenario: Scenario, backend: str | None = None, sumo_run=None) -> None:

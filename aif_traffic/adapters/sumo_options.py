@@ -27,6 +27,11 @@ outputs go, the fcd-output of ``--fcd`` and the connection (libsumo, or traci to
 A failure is a one-line :class:`~aif_traffic.scenario.ScenarioError` naming the scenario file,
 the key (``world.sumo_options[2]``) and what was expected; ``aif-traffic validate`` runs the same
 checks as ``run``.
+
+The ``.sumocfg``'s own options are read by SUMO itself at ``validate`` (:func:`check_config_options`:
+``sumo -c CONFIG --save-configuration`` into a temporary folder, which parses every option and
+stops before loading anything), so that an option the installed SUMO does not know fails there in
+one line rather than when the run starts.
 """
 
 from __future__ import annotations
@@ -34,6 +39,7 @@ from __future__ import annotations
 import os
 import re
 import subprocess
+import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
@@ -191,6 +197,55 @@ def option_table(binary: str | None = None) -> dict[str, SumoOption]:
                 if len(name) > 1:  # single letters are SUMO's short options (refused)
                     table.setdefault(name, option)
     return table
+
+
+UNKNOWN_OPTION = re.compile(r"No option with the name '([^']+)' exists")
+SUMO_ERROR = re.compile(r"^Error: (.*)$", re.MULTILINE)
+
+
+def _option_key(config: Path, name: str) -> str:
+    """``section/name`` of the option element ``name`` in the configuration (``name`` alone when
+    it is not an element there)."""
+    try:
+        root = ET.parse(config).getroot()
+    except (OSError, ET.ParseError):
+        return name
+    return next((f"{section.tag}/{name}" for section in root for option in section if option.tag == name), name)
+
+
+def check_config_options(config: Path, binary: str | None = None) -> None:
+    """Let the installed SUMO read the configuration's options (``sumo -c CONFIG
+    --save-configuration`` into a temporary folder, removed after: SUMO parses every option and
+    stops before it loads the net), and raise a one-line :class:`ScenarioError` naming the file
+    and the option it does not know (or SUMO's reason) when it cannot.  sumo-gui's own options
+    (``start``, ``delay``, ...) pass, as ``sumo`` accepts them; an option of another build or
+    version (``osg-view`` of SUMO's 3D view) does not: the run would fail on it."""
+    binary = binary or sumo_binary()
+    with tempfile.TemporaryDirectory(prefix="aif-traffic-check-") as tmp:
+        try:
+            proc = subprocess.run([binary, "-c", str(config), "--save-configuration", str(Path(tmp) / "check.sumocfg")],
+                                  capture_output=True, text=True, timeout=60, cwd=tmp)
+        except (OSError, subprocess.SubprocessError) as err:
+            raise ScenarioError(str(config), "", "a configuration SUMO reads", found=" ".join(str(err).split())) from None
+    if proc.returncode == 0:
+        return
+    text = proc.stdout + proc.stderr
+    unknown = UNKNOWN_OPTION.search(text)
+    version = _version(text) or _version(subprocess.run([binary, "--version"], capture_output=True, text=True,
+                                                        timeout=60).stdout)
+    if unknown:
+        raise ScenarioError(str(config), _option_key(config, unknown.group(1)),
+                            f"an option the installed SUMO{version} knows (it cannot load this configuration: "
+                            f"{unknown.group(0)})")
+    reasons = [m.strip() for m in SUMO_ERROR.findall(text) if not m.startswith("Could not load configuration")]
+    raise ScenarioError(str(config), "", f"a configuration the installed SUMO{version} can load",
+                        found="; ".join(reasons) or f"exit status {proc.returncode}")
+
+
+def _version(text: str) -> str:
+    """" 1.28.0" from SUMO's banner in ``text`` ("" without one)."""
+    found = re.search(r"Eclipse SUMO \w+ (?:Version )?v?(\d[\w.+-]*)", text)
+    return f" {found.group(1)}" if found else ""
 
 
 def _value_error(option: SumoOption, value: str) -> str:

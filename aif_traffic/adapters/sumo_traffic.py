@@ -128,12 +128,32 @@ def _start(scenario: Scenario, net, route: SumoRoute, key: str) -> tuple[float, 
     return first.frame_s(pos) - EGO_LENGTH / 2.0, float(ego.y), warning
 
 
+def _duration_warning(scenario: Scenario, net, route: SumoRoute, start_s: float, key: str) -> str:
+    """A warning ("" none) when the ego cannot reach its route's end within the scenario's
+    duration even at its lanes' speed limits (or the preferred speed where that is lower and set by
+    the scenario) all the way, from its start: the shortest time it could take [s]."""
+    pref = scenario.preferences
+    cap = math.inf if pref.speed_from_road else pref.speed.mean
+    need = 0.0
+    for p in route.pieces:
+        lo, hi = max(p.s0, start_s + EGO_LENGTH / 2.0), p.s1
+        if hi > lo:
+            speed = min(float(net.getLane(p.lane).getSpeed()), cap)
+            need += (hi - lo) / max(speed, 0.1)
+    if need <= scenario.duration:
+        return ""
+    return (f"{scenario.source}: {key}: the ego's route ends {route.end - start_s - EGO_LENGTH / 2.0:.0f} m ahead of "
+            f"its front, which takes at least {need:.0f} s at its lanes' speed limits, more than duration = "
+            f"{scenario.duration:g} s: the ego will not reach the route's end")
+
+
 def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     """Read and check the scenario's SUMO files and the ego's route on the net: the route's
     edges exist and connect for passenger cars, and the start lies on its first edge, inside its
     lane (one-line :class:`ScenarioError` naming the file and key otherwise, as ``aif-traffic
     validate`` reports).  A route shorter than the duration would take is not a warning here: the
-    ego stops at the route's end, its destination."""
+    ego stops at the route's end, its destination; one too long to drive within the duration at
+    its lanes' speed limits is (:func:`_duration_warning`)."""
     config = find_config(scenario, default_config)
     check_inputs_only(config)
     files = read_files(config)
@@ -145,8 +165,9 @@ def prepare_traffic(scenario: Scenario, default_config: str) -> TrafficSetup:
     start_s, start_r, warning = _start(scenario, net, route, key)
     speed = scenario.ego.speed if scenario.ego.depart_speed is None else scenario.ego.depart_speed
     approaches, links = route_approaches(net, route)
+    warnings = tuple(w for w in (warning, _duration_warning(scenario, net, route, start_s, key)) if w)
     return TrafficSetup(files, net, route, key, start_s, start_r, speed, frozenset(vtype_ids(files)),
-                        (warning,) if warning else (), walls=building_walls(files), options=parse_options(scenario),
+                        warnings, walls=building_walls(files), options=parse_options(scenario),
                         approaches=approaches, links=links)
 
 

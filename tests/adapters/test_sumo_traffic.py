@@ -284,3 +284,14 @@ def test_validate_accepts_the_shipped_scenario_and_warns_of_an_unused_ego_x(caps
     assert main(["validate", str(SCENARIO), "--set", "ego.x=10.0"]) == 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "warning" in err[0] and "ego.x" in err[0] and "ego.depart_pos" in err[0]
+
+
+def test_validate_warns_of_a_route_too_long_for_the_duration(capsys):
+    """grid_sumo's route is 315 m of 13.89 m/s lanes, at least 23 s: 20 s is a warning naming the
+    route's key, 30 s is not (the bound is the lanes' limits all the way, no light, no stop)."""
+    assert main(["validate", str(SCENARIO), "--set", "duration=30.0"]) == 0
+    assert capsys.readouterr().err == ""
+    assert main(["validate", str(SCENARIO), "--set", "duration=20.0"]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "warning" in err[0] and "ego.route" in err[0] and "will not reach" in err[0], err
+    assert "at least 23 s" in err[0]

@@ -127,7 +127,7 @@ class GroundTruth:
     collision: bool = False  # the ego's body has touched anything solid (latched)
     contact_speed: float = NAN  # [m/s] at the first contact
     lead_gap: float = NAN  # [m], body to body, to the nearest vehicle ahead in the ego's lane (traffic worlds)
-    lead_speed: float = NAN  # [m/s] of that vehicle
+    lead_speed: float = NAN  # [m/s] of that vehicle along the ego's heading (route) where it is (negative: oncoming)
     collided_with: str = ""  # the kind of road user the ego first touched ("" none; traffic worlds)
     s: float = NAN  # [m] along the ego's route (traffic worlds; x on a straight road along x)
     r: float = NAN  # [m] left of the route's centre line (y on a straight road along x)

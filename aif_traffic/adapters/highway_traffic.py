@@ -462,9 +462,12 @@ class TrafficWorld:
         return bool(lanes.shape[0] == 0 or y > lanes[:, 0].max() + half or y < lanes[:, 0].min() - half)
 
     def lead(self) -> tuple[float, float]:
-        """Body gap [m] and speed [m/s] of the nearest vehicle ahead whose body overlaps the ego's
-        lane band (NaN when none), along and across the ego's body; a pedestrian crossing in front
-        is not a vehicle to keep a time gap to (its gap is ``ped_gap``)."""
+        """Body gap [m] and speed [m/s] along the ego's heading (its velocity's component there:
+        less than its speed for a car crossing or turning in front, negative for an oncoming one)
+        of the nearest vehicle ahead whose body overlaps the ego's lane band (NaN when none), along
+        and across the ego's body; one whose body reaches back past the ego's front is beside it,
+        not ahead, and leads it (at gap 0) only when the bodies touch.  A pedestrian crossing in
+        front is not a vehicle to keep a time gap to (its gap is ``ped_gap``)."""
         e = self.ego
         best = (NAN, NAN)
         c, s = math.cos(e.heading), math.sin(e.heading)
@@ -476,8 +479,13 @@ class TrafficWorld:
             if dx <= 0 or abs(dy) >= (v.WIDTH + EGO_WIDTH) / 2.0 + 0.3:
                 continue
             gap = dx - (v.LENGTH + EGO_LENGTH) / 2.0
+            if gap < 0.0:  # beside the ego (its body reaches back past the ego's front): a lead only when touching
+                if not geometry.boxes_touch(geometry.body_box(e.position[0], e.position[1], EGO_LENGTH, EGO_WIDTH, e.heading),
+                                            geometry.body_box(v.position[0], v.position[1], v.LENGTH, v.WIDTH, v.heading))[0, 0]:
+                    continue
+                gap = 0.0
             if not np.isfinite(best[0]) or gap < best[0]:
-                best = (float(gap), float(v.speed))
+                best = (float(gap), float(v.velocity[0] * c + v.velocity[1] * s))
         return best
 
     def ground_truth(self) -> GroundTruth:

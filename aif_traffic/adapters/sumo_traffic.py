@@ -490,11 +490,16 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             approach_visible=self.approach_sight(walls), approach_open=self.approach_open(), walls=walls)
 
     def lead(self) -> tuple[float, float]:
-        """Body gap [m] along the route and speed [m/s] of the nearest vehicle ahead whose body
-        (projected across the route) overlaps the ego's lane band; NaN when none."""
+        """Body gap [m] along the route and speed [m/s] along the route where it is (its velocity's
+        component there: less than its speed for a car crossing or turning in front, negative for
+        an oncoming one) of the nearest vehicle ahead whose body (projected across the route)
+        overlaps the ego's lane band; NaN when none.  One whose body (projected along the route)
+        reaches back past the ego's front is beside it, not ahead -- an oncoming car passing in
+        a turn, where the route crosses its lane -- and leads it (at gap 0) only when the bodies
+        touch."""
         s, _, r, _ = self.state
         frame = self.route.frame
-        best = (NAN, NAN)
+        best, ego = (NAN, NAN), None
         for u in self._users:
             if not u.key.startswith("vehicle:"):
                 continue
@@ -506,8 +511,15 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             if us <= s or abs(ur - r) >= across + EGO_WIDTH / 2.0 + LATERAL_MARGIN:
                 continue
             gap = us - s - along - EGO_LENGTH / 2.0
+            if gap < 0.0:  # beside the ego (its body reaches back past the ego's front): a lead only when touching
+                if ego is None:
+                    x, y, heading, _ = self._pose()
+                    ego = geometry.body_box(x, y, EGO_LENGTH, EGO_WIDTH, heading)
+                if not geometry.boxes_touch(ego, u.box)[0, 0]:
+                    continue
+                gap = 0.0
             if not np.isfinite(best[0]) or gap < best[0]:
-                best = (float(gap), u.speed)
+                best = (float(gap), u.speed * math.cos(rel))
         return best
 
     def ground_truth(self) -> GroundTruth:

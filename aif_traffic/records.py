@@ -36,7 +36,9 @@ class RoadUser:
     (to the lane's end; inf: not known, the bend goes on), so that a prediction along the bend
     turns no further than the lane does; bend_at: how far [m] it goes straight on before that bend
     begins (0: it is in it) -- a car on a straight lane signalling its turn at the junction ahead
-    has the turn's curvature and angle there, ``bend_at`` m ahead.
+    has the turn's curvature and angle there, ``bend_at`` m ahead; gives_way: the world's right of
+    way says it gives way to the ego at the junction ahead and it can still stop before its line
+    (SUMO: :mod:`aif_traffic.adapters.sumo_priority`; False where a world does not say).
     """
 
     id: int
@@ -52,6 +54,7 @@ class RoadUser:
     curvature: float = 0.0
     turn: float = float("inf")
     bend_at: float = 0.0
+    gives_way: bool = False
 
 
 @dataclass(frozen=True)

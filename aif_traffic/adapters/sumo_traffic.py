@@ -60,6 +60,7 @@ from aif_traffic.adapters.sumo_buildings import building_walls
 from aif_traffic.adapters.sumo_lights import RedLightRuns, light_states
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
+from aif_traffic.adapters.sumo_priority import approach_lanes, gives_way_to_ego
 from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_ahead, lane_bend, lane_curvature, lane_turn_left,
                                              lanes_beside, lanes_end, link_turn, route_lane)
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
@@ -339,22 +340,39 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             return kappa, angle, 0.0
         if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
             return curvature, turn, 0.0
-        link = self._links.get(u.key)
-        if link is None:  # SUMO's next link of its route, once a step (none once the simulation is closed)
-            links = self.traci.vehicle.getNextLinks(u.key.split(":", 1)[1]) if self._started else ()
-            link = self._links[u.key] = links[0] if links else ("", False, False, False, "")  # (lane, priority, open, foe, via, ...)
+        link = self._next_link(u)
         kappa, angle = link_turn(self.net, u.lane, link[4], link[0], self._curvatures) if link[4] else (0.0, 0.0)
         if angle <= STRAIGHT:
             return curvature, turn, 0.0
         ahead = float(self.net.getLane(u.lane).getLength()) - u.position + float(u.box[0, 2]) / 2.0
         return kappa, angle, max(ahead, 0.0)
 
+    def _next_link(self, u: SumoUser) -> tuple:
+        """SUMO's next link of a vehicle's route, read once a step (none once the simulation is
+        closed): (lane, priority, open, foe, via, state, ...)."""
+        link = self._links.get(u.key)
+        if link is None:
+            links = self.traci.vehicle.getNextLinks(u.key.split(":", 1)[1]) if self._started else ()
+            link = self._links[u.key] = links[0] if links else ("", False, False, False, "", "")
+        return link
+
+    def _gives_way(self, u: SumoUser) -> bool:
+        """A vehicle on an approach's incoming lane that gives way to the ego at that junction and
+        can still stop before its line (:func:`sumo_priority.gives_way_to_ego`)."""
+        if not u.key.startswith("vehicle:") or u.lane not in approach_lanes(self.setup.links) or not self._started:
+            return False
+        link = self._next_link(u)
+        room = float(self.net.getLane(u.lane).getLength()) - u.position
+        decel = float(self.traci.vehicle.getDecel(u.key.split(":", 1)[1]))
+        return gives_way_to_ego(self.setup.links, u.lane, link[4], link[5], room, u.speed, decel,
+                                float(self.state[0]), EGO_LENGTH / 2.0)
+
     def _road_user(self, u: SumoUser, ax: float) -> RoadUser:
         x, y, length, width, heading = (float(v) for v in u.box[0])
         vx, vy = u.velocity
         curvature, turn, bend_at = self._bend(u)
         return RoadUser(id=u.uid, kind=u.kind, x=x, y=y, heading=heading, vx=vx, vy=vy, ax=ax, length=length,
-                        width=width, curvature=curvature, turn=turn, bend_at=bend_at)
+                        width=width, curvature=curvature, turn=turn, bend_at=bend_at, gives_way=self._gives_way(u))
 
     # -- the route ------------------------------------------------------------------------------
     def _lights(self, s: float) -> list[tuple[float, float]]:

@@ -4,8 +4,8 @@ State per particle (columns):
     0-5            ego point mass [s, vs, as, r, vr, ar] (m, m/s, m/s^2) in its route's lane frame
                    (:mod:`aif_traffic.route`: s along the route, r to the left of its centre line;
                    on a straight road along x the frame is the road frame, s = x, r = y)
-    6 + 13 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature,
-                   turn, bend_at] in the road frame
+    6 + 14 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature,
+                   turn, bend_at, gives_way] in the road frame
     HIDDEN         not 0 where the particle holds a car hidden in each oncoming lane and on each
                    approach to the route (1 + which position on the approach's hidden stretch)
     SITES + 6 k    pedestrian site k: [present, crosses, x, y, vx, vy] (1/0, 1/0, m, m/s), road frame
@@ -46,7 +46,8 @@ it -- an arc of the lane's curvature at the user's position (a straight line on 
 at its speed, with its observed acceleration along the path until it stops (a braking leader is
 predicted to stop, not to go on at its current speed) -- and a braking vehicle also keeping its
 speed (:meth:`vehicles_may_go_on`: one crossing or oncoming, braking before the turn it
-signals, may be slowing for its turn, not stopping); a walking pedestrian (a body within
+signals, may be slowing for its turn, not stopping -- unless the world says it gives way to the
+ego there: ``RoadUser.gives_way``); a walking pedestrian (a body within
 ``PEDESTRIAN_EXTENT``) is predicted both walking on and standing where it is (it may stop in the
 ego's path, as SUMO's persons on a crossing do: :meth:`pedestrians_may_stop`).  The ego's planned (s, r) paths are mapped
 to the road frame through the route frame and met with the users there: each pair's gaps are
@@ -100,8 +101,8 @@ from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
 EGO_COLUMNS = 6
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
-SLOT_COLUMNS = 13
-VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN, UBEND = range(SLOT_COLUMNS)
+SLOT_COLUMNS = 14
+VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN, UBEND, UYIELD = range(SLOT_COLUMNS)
 SLOTS = 16  # road users tracked at once (the nearest)
 HIDDEN = EGO_COLUMNS + SLOT_COLUMNS * SLOTS  # state column of the hidden-vehicle hypothesis
 MEMORY = 2.0  # [s] a user out of sight is still predicted this long
@@ -252,6 +253,7 @@ class TrafficModel:
         s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UHD] = (ux[..., 0], uy[..., 0], uvx[..., 0],
                                                                          uvy[..., 0], uh[..., 0])
         s[..., VALID] = np.maximum(s[..., VALID] - self.dt, 0.0)
+        s[..., UYIELD] = 0.0  # giving way is what the world says of a user seen now (condition sets it again)
         site = self._site_view(out)  # a seen pedestrian walks on; an unseen one stays at its site
         site[..., PX] += site[..., PVX] * self.dt
         site[..., PY] += site[..., PVY] * self.dt
@@ -300,7 +302,7 @@ class TrafficModel:
                 free = np.flatnonzero(~live & ~taken)
                 k = free[0] if free.size else int(np.argmin(np.where(taken, np.inf, s[0, :, VALID])))
             s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn,
-                       u.bend_at]
+                       u.bend_at, float(u.gives_way)]
             taken[k] = True
             live[k] = True
         self._place_stop_lines(out, obs)
@@ -332,7 +334,7 @@ class TrafficModel:
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf, 0.0]
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf, 0.0, 0.0]
             ahead = self.zones[self.zones[:, 1] > f.s + EGO_LENGTH / 2.0] if self.zones.shape[0] else self.zones
             self.stopping |= bool(ahead.shape[0] and line <= ahead[:, 1].min())  # in the way through the next zone
 
@@ -361,7 +363,7 @@ class TrafficModel:
             if not slot.size:
                 continue
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
-                             EGO_WIDTH, np.pi, 0.0, np.inf, 0.0]
+                             EGO_WIDTH, np.pi, 0.0, np.inf, 0.0, 0.0]
         particles[held] = sub
 
     def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
@@ -394,7 +396,7 @@ class TrafficModel:
                 if not slot.size:
                     break
                 s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
-                                 h, kappa, np.inf, 0.0]
+                                 h, kappa, np.inf, 0.0, 0.0]
             particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
@@ -703,12 +705,17 @@ class TrafficModel:
         along its path: it may be slowing for its turn, not stopping (SUMO's cars slow to an
         internal lane's limit before they turn across the ego's path), so the driver does not
         take a gap in front of one on the strength of its braking.  (A car braking behind the ego
-        or ahead of it, or braking in a junction, is not: its braking is for what is in its way.)  preds:
+        or ahead of it, or braking in a junction, is not: its braking is for what is in its way.
+        Nor is one the world says gives way to the ego at the junction ahead and can still stop
+        before its line -- ``RoadUser.gives_way``, SUMO's right of way --: its braking is for the
+        ego, whose approach SUMO's drivers yield to; with a keep-speed copy a car on a minor road
+        slowing before its turn into the ego's road held the ego, on the priority road, back.)  preds:
         the paths (x, y, vx, vy, heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the
         same with the copies appended along S."""
         crossing = np.cos(slots[..., UHD] - heading) < 0.5
         going = ((np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (slots[..., UAX] < 0.0)
-                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing & (slots[..., UBEND] > 0.0))  # (P, S)
+                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing & (slots[..., UBEND] > 0.0)
+                 & (slots[..., UYIELD] < 0.5))  # (P, S)
         pick = np.flatnonzero(going.any(axis=0))
         if not pick.size:
             return (*preds, slots, valid)

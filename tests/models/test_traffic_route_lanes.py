@@ -217,3 +217,26 @@ def test_only_braking_cars_before_a_turn_not_going_the_ego_s_way_are_also_predic
     *_, out, valid = agent.model.vehicles_may_go_on(preds, slots, slots[..., VALID] > 0.0, 20, 0.0)
     assert out.shape[1] == 6 and list(out[0, 4:, UHD]) == [-np.pi / 2, np.pi] and np.all(out[0, 4:, UAX] == 0.0)
     assert list(out[0, 4:, UX]) == [10.0, 40.0] and valid.shape == (1, 6)
+
+
+def test_a_braking_car_that_gives_way_to_the_ego_is_not_also_predicted_going_on(agent):
+    """A car braking before its turn across the ego's way is copied going on at its speed -- unless
+    the world says it gives way to the ego at that junction and can still stop (RoadUser.gives_way,
+    SUMO's right of way): then its braking is for the ego and it is predicted braking only.  The
+    flag is the world's word for the step it was seen: a slot out of sight loses it."""
+    from aif_traffic.models.traffic import (EGO_COLUMNS, HIDDEN, SLOT_COLUMNS, SLOTS, UAX, UBEND, UHD, ULEN, UVX, UVY,
+                                            UWID, UX, UYIELD, VALID)
+
+    slots = np.zeros((1, 2, SLOT_COLUMNS))
+    for k, yields in enumerate((0.0, 1.0)):
+        slots[0, k, [VALID, UX, ULEN, UWID, UHD, UAX, UBEND, UYIELD]] = [1.0, 10.0 + 30.0 * k, 5.0, 1.8, -np.pi / 2,
+                                                                        -3.0, 5.0, yields]
+        slots[0, k, UVY] = -8.0
+    preds = agent.model.predict(slots[..., UX], slots[..., 3], slots[..., UVX], slots[..., UVY], slots[..., UAX],
+                                slots[..., UHD], np.zeros((1, 2)), 20)
+    *_, out, valid = agent.model.vehicles_may_go_on(preds, slots, slots[..., VALID] > 0.0, 20, 0.0)
+    assert out.shape[1] == 3 and out[0, 2, UX] == 10.0 and out[0, 2, UAX] == 0.0  # only the one not giving way
+    particles = np.zeros((2, agent.model.state_dim))
+    particles[:, EGO_COLUMNS:HIDDEN].reshape(2, SLOTS, SLOT_COLUMNS)[:, :2] = slots[0]
+    moved = agent.model.propagate(particles, np.zeros(2), np.random.default_rng(0))
+    assert np.all(moved[:, EGO_COLUMNS:HIDDEN].reshape(2, SLOTS, SLOT_COLUMNS)[..., UYIELD] == 0.0)

@@ -161,6 +161,7 @@ class TrafficModel:
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
         self.followers_stop = w.backend == "sumo"  # SUMO's drivers behind the ego brake for it (followers_braking)
+        self.exact_bodies = w.backend == "sumo"  # bodies meet, and lead, only if they do on the user's axes too (_pair_terms)
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -998,7 +999,8 @@ class TrafficModel:
                 continue
             take = (slice(None), group) if per_particle else (slice(0, 1), group)
             terms = self._pair_terms_compiled if self.compiled else self._pair_terms
-            parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take]))
+            parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take],
+                               self.exact_bodies))
         hit, impact, depth, gap = parts[0]
         for q in parts[1:]:  # (M, 1, H) with (M, P, H): broadcast
             hit, impact, depth, gap = hit | q[0], np.maximum(impact, q[1]), np.maximum(depth, q[2]), np.minimum(gap, q[3])
@@ -1012,17 +1014,17 @@ class TrafficModel:
         return collision - INTRUSION * depth**2 - 0.5 * (short / self.headway_std) ** 2
 
     @staticmethod
-    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid):
+    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
         """:meth:`_pair_terms` by its compiled twin :func:`traffic_kernel.pair_terms`."""
         shape = np.broadcast_shapes(*(np.shape(e) for e in ego))  # (M, Pe, H)
         xs, ys, hs, evx, evy = (np.ascontiguousarray(np.broadcast_to(e, shape), dtype=float) for e in ego)
         users = (np.ascontiguousarray(a, dtype=float) for a in (ux, uy, uvx, uvy, uh))
         return pair_terms(xs, ys, hs, evx, evy, *users, np.ascontiguousarray(slots[..., ULEN]),
                           np.ascontiguousarray(slots[..., UWID]), np.ascontiguousarray(valid), bool(np.all(hs == 0.0)),
-                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN)
+                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN, bool(exact))
 
     @staticmethod
-    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid):
+    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
         """Per (plan, particle, step), over the given users: any body overlap, the largest relative
         speed of an overlapping pair, the deepest clearance intrusion, and the body gap to the nearest
         vehicle ahead in the ego's lane moving its way (within 60 degrees of its heading) or standing
@@ -1051,6 +1053,13 @@ class TrafficModel:
         gap_x = np.abs(dx) - (along + EGO_LENGTH) / 2.0  # body gaps along and across (< 0 overlapping)
         gap_y = np.abs(dy) - (across + EGO_WIDTH) / 2.0
         overlap = (gap_x < 0.0) & (gap_y < 0.0)
+        if exact and not np.all(hs == 0.0):  # SUMO: the bodies overlap only if they do on the user's axes too (separating axes)
+            cu, su = np.cos(uh[None]), np.sin(uh[None])
+            qx, qy = cu * wx + su * wy, cu * wy - su * wx  # the ego's offset in the user's frame (sign aside)
+            ugap_y = np.abs(qy) - (rel_s * EGO_LENGTH + rel_c * EGO_WIDTH + width) / 2.0
+            overlap &= (np.abs(qx) - (rel_c * EGO_LENGTH + rel_s * EGO_WIDTH + length) / 2.0 < 0.0) & (ugap_y < 0.0)
+        else:
+            ugap_y = gap_y
         if not every:
             overlap &= v
         keep_gx = np.abs(dx) - (keep_x + EGO_LENGTH) / 2.0  # the gaps to the body kept clear of
@@ -1064,7 +1073,7 @@ class TrafficModel:
             rel = np.zeros(hit.shape)
         speed_u = np.hypot(uvx, uvy)[None]
         going_our_way = (fwd >= 0.5 * speed_u) | (speed_u < 0.5)  # within 60 degrees of our heading, or standing
-        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & going_our_way  # not oncoming, not crossing
+        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & (ugap_y < LATERAL_MARGIN) & going_our_way  # not oncoming, not crossing
         if not every:
             ahead &= v
             depth = np.where(v, depth, 0.0)

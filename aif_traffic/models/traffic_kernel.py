@@ -85,7 +85,7 @@ def site_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, null, f
 
 @kernel
 def pair_terms(xs, ys, hs, evx, evy, ux, uy, uvx, uvy, uh, length, width, valid, straight, ego_length, ego_width,
-               passing_time, clearance_x, clearance_y, lateral_margin):
+               passing_time, clearance_x, clearance_y, lateral_margin, exact=False):
     """:meth:`TrafficModel._pair_terms` as one loop over (plan, particle, step, user), operation
     for operation (the trigonometry aside: numba's libm against numpy's vector routines, which
     may differ in the last bit), without the (M, P, S, H) temporaries.
@@ -149,14 +149,22 @@ def pair_terms(xs, ys, hs, evx, evy, ux, uy, uvx, uvy, uh, length, width, valid,
                         keep_x, keep_y = along + rel_c * stretch, across + rel_s * stretch
                     gap_x = abs(dx) - (along + ego_length) / 2.0
                     gap_y = abs(dy) - (across + ego_width) / 2.0
-                    if gap_x < 0.0 and gap_y < 0.0:
+                    overlaps = gap_x < 0.0 and gap_y < 0.0
+                    ugap_y = gap_y
+                    if exact and not straight:  # on the user's axes too (separating axes)
+                        cu, su = np.cos(uh[pu, k, t]), np.sin(uh[pu, k, t])
+                        qx, qy = cu * wx + su * wy, cu * wy - su * wx
+                        ugap_y = abs(qy) - (rel_s * ego_length + rel_c * ego_width + width_k) / 2.0
+                        overlaps = (overlaps and abs(qx) - (rel_c * ego_length + rel_s * ego_width + length_k) / 2.0 < 0.0
+                                    and ugap_y < 0.0)
+                    if overlaps:
                         any_hit = True
                         fastest = max(fastest, np.hypot(vx_u - ex_v, vy_u - ey_v))
                     keep_gx = abs(dx) - (keep_x + ego_length) / 2.0
                     keep_gy = abs(dy) - (keep_y + ego_width) / 2.0
                     d = min(max(1.0 - max(keep_gx / clearance_x, keep_gy / clearance_y), 0.0), 1.0)
                     deepest = max(deepest, d)
-                    if dx > 0.0 and gap_y < lateral_margin and going_our_way:
+                    if dx > 0.0 and gap_y < lateral_margin and ugap_y < lateral_margin and going_our_way:
                         nearest = min(nearest, gap_x)
                 hit[m, p, t], rel[m, p, t], depth[m, p, t], gap[m, p, t] = any_hit, fastest, deepest, nearest
     return hit, rel, depth, gap

@@ -34,12 +34,13 @@ def random_scene(rng, pe: int, pu: int, straight: bool, m: int = 48, s: int = 9,
     return ego, (ux, uy, uvx, uvy, uh), slots, rng.random((pu, s)) > 0.2
 
 
+@pytest.mark.parametrize("exact", [False, True], ids=["projected", "exact"])
 @pytest.mark.parametrize("straight", [True, False], ids=["straight", "turning"])
 @pytest.mark.parametrize("pe, pu", [(1, 1), (1, 4), (4, 1), (4, 4)])
-def test_compiled_pair_terms_match_the_numpy_reference(straight, pe, pu):
+def test_compiled_pair_terms_match_the_numpy_reference(straight, pe, pu, exact):
     ego, users, slots, valid = random_scene(np.random.default_rng(7 * pe + pu), pe, pu, straight)
-    reference = TrafficModel._pair_terms(ego, *users, slots, valid)
-    compiled = TrafficModel._pair_terms_compiled(ego, *users, slots, valid)
+    reference = TrafficModel._pair_terms(ego, *users, slots, valid, exact)
+    compiled = TrafficModel._pair_terms_compiled(ego, *users, slots, valid, exact)
     assert reference[0].any() and not reference[0].all()  # some steps overlap, not all
     assert np.isfinite(reference[3]).any() and np.isinf(reference[3]).any()  # some with a leader, some without
     for a, b in zip(reference, compiled):
@@ -213,3 +214,28 @@ def test_compiled_phantom_paths_match_the_numpy_reference(kinematics):
     seen = reference[6][..., 0]
     assert seen.any() and not seen.all()  # the hidden car comes into sight on some paths, not on others
     assert (reference[7][:, :, -1] != 0).any()  # and the groups split
+
+
+def test_exact_bodies_drop_the_overlap_and_the_leader_that_only_the_projection_sees():
+    """SUMO's example grid (route B seed 0, a tight right turn at a green light): mid-turn, the
+    ego's body 21 degrees off an oncoming car passing in the other half of the road, and at the
+    turn's end a car standing at its red in the opposite lane beside the ego's exit.  Projected on
+    the ego's axes alone, the first overlaps the ego and the second leads it 1 m ahead in its lane
+    (the ego waited 98 s there); on the user's axes too (``exact``, SUMO's model) neither does --
+    the true bodies are 0.9 m and 1.3 m apart -- in numpy and compiled alike."""
+    def scene(ex, ey, eh, ux, uy, uh, speed):
+        ego = [np.full((1, 1, 1), v) for v in (ex, ey, np.radians(eh), 5.0 * np.cos(np.radians(eh)),
+                                               5.0 * np.sin(np.radians(eh)))]
+        users = [np.full((1, 1, 1), v) for v in (ux, uy, speed * np.cos(np.radians(uh)), speed * np.sin(np.radians(uh)),
+                                                  np.radians(uh))]
+        slots = np.zeros((1, 1, SLOT_COLUMNS))
+        slots[..., ULEN], slots[..., UWID] = 5.0, 1.8
+        return ego, users, slots, np.ones((1, 1), bool)
+
+    passing = scene(328.01, 254.66, -111.0, 331.60, 258.21, 90.0, 7.0)
+    standing = scene(324.8, 251.9, -166.0, 319.3, 248.4, 0.0, 0.0)
+    for terms in (TrafficModel._pair_terms, TrafficModel._pair_terms_compiled):
+        assert terms(*passing[:1], *passing[1], *passing[2:], False)[0].all()
+        assert not terms(*passing[:1], *passing[1], *passing[2:], True)[0].any()
+        assert np.isfinite(terms(*standing[:1], *standing[1], *standing[2:], False)[3]).all()
+        assert np.isinf(terms(*standing[:1], *standing[1], *standing[2:], True)[3]).all()

@@ -1031,7 +1031,11 @@ class TrafficModel:
         -- a car crossing in front is a collision risk, not a leader to keep a time gap to.  Ego: road-frame (x, y, heading, vx, vy),
         each (M, 1, H); users (P', S', H).  Gaps are measured along and across the ego's body, the
         user's body projected on those axes (its half extents |cos| L/2 + |sin| W/2 and
-        |sin| L/2 + |cos| W/2 at the relative heading)."""
+        |sin| L/2 + |cos| W/2 at the relative heading).  With ``exact`` (SUMO: ``exact_bodies``) a
+        pair overlaps only if it does on the user's axes too, the ego's body projected on them
+        (the separating-axis test of two rectangles), and a user leads only if its lateral gap on
+        its own axes is within the margin too: in a tight turn the projection alone had a car
+        passing 0.9 m beside the ego overlap it, and one standing 1.3 m beside it lead it."""
         xs, ys, hs, evx, evy = (e[:, :, None, :] for e in ego)  # (M, 1, 1, H)
         length, width = slots[..., ULEN][..., None], slots[..., UWID][..., None]  # (P', S', 1)
         wx, wy = ux[None] - xs, uy[None] - ys  # (M, P', S', H)

@@ -161,7 +161,7 @@ class TrafficModel:
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
         self.followers_stop = w.backend == "sumo"  # SUMO's drivers behind the ego brake for it (followers_braking)
-        self.exact_bodies = w.backend == "sumo"  # bodies meet, and lead, only if they do on the user's axes too (_pair_terms)
+        self.exact_bodies = w.backend == "sumo"  # bodies meet and lead on the user's axes too (_pair_terms)
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -1057,7 +1057,7 @@ class TrafficModel:
         gap_x = np.abs(dx) - (along + EGO_LENGTH) / 2.0  # body gaps along and across (< 0 overlapping)
         gap_y = np.abs(dy) - (across + EGO_WIDTH) / 2.0
         overlap = (gap_x < 0.0) & (gap_y < 0.0)
-        if exact and not np.all(hs == 0.0):  # SUMO: the bodies overlap only if they do on the user's axes too (separating axes)
+        if exact and not np.all(hs == 0.0):  # SUMO: they overlap only if they do on the user's axes too
             cu, su = np.cos(uh[None]), np.sin(uh[None])
             qx, qy = cu * wx + su * wy, cu * wy - su * wx  # the ego's offset in the user's frame (sign aside)
             ugap_y = np.abs(qy) - (rel_s * EGO_LENGTH + rel_c * EGO_WIDTH + width) / 2.0
@@ -1077,7 +1077,7 @@ class TrafficModel:
             rel = np.zeros(hit.shape)
         speed_u = np.hypot(uvx, uvy)[None]
         going_our_way = (fwd >= 0.5 * speed_u) | (speed_u < 0.5)  # within 60 degrees of our heading, or standing
-        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & (ugap_y < LATERAL_MARGIN) & going_our_way  # not oncoming, not crossing
+        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & (ugap_y < LATERAL_MARGIN) & going_our_way  # not oncoming
         if not every:
             ahead &= v
             depth = np.where(v, depth, 0.0)

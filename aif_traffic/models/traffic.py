@@ -4,8 +4,8 @@ State per particle (columns):
     0-5            ego point mass [s, vs, as, r, vr, ar] (m, m/s, m/s^2) in its route's lane frame
                    (:mod:`aif_traffic.route`: s along the route, r to the left of its centre line;
                    on a straight road along x the frame is the road frame, s = x, r = y)
-    6 + 13 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature,
-                   turn, bend_at] in the road frame
+    6 + 14 u ...   road user slot u: [valid, id, x, y, vx, vy, ax, length, width, heading, curvature,
+                   turn, bend_at, gives_way] in the road frame
     HIDDEN         not 0 where the particle holds a car hidden in each oncoming lane and on each
                    approach to the route (1 + which position on the approach's hidden stretch)
     SITES + 6 k    pedestrian site k: [present, crosses, x, y, vx, vy] (1/0, 1/0, m, m/s), road frame
@@ -46,7 +46,8 @@ it -- an arc of the lane's curvature at the user's position (a straight line on 
 at its speed, with its observed acceleration along the path until it stops (a braking leader is
 predicted to stop, not to go on at its current speed) -- and a braking vehicle also keeping its
 speed (:meth:`vehicles_may_go_on`: one crossing or oncoming, braking before the turn it
-signals, may be slowing for its turn, not stopping); a walking pedestrian (a body within
+signals, may be slowing for its turn, not stopping -- unless the world says it gives way to the
+ego there: ``RoadUser.gives_way``); a walking pedestrian (a body within
 ``PEDESTRIAN_EXTENT``) is predicted both walking on and standing where it is (it may stop in the
 ego's path, as SUMO's persons on a crossing do: :meth:`pedestrians_may_stop`).  The ego's planned (s, r) paths are mapped
 to the road frame through the route frame and met with the users there: each pair's gaps are
@@ -100,8 +101,8 @@ from aif_traffic.scenario import DT, EGO_LENGTH, EGO_WIDTH, Scenario
 
 EGO_COLUMNS = 6
 X, VX, AX, Y, VY, AY = range(EGO_COLUMNS)
-SLOT_COLUMNS = 13
-VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN, UBEND = range(SLOT_COLUMNS)
+SLOT_COLUMNS = 14
+VALID, ID, UX, UY, UVX, UVY, UAX, ULEN, UWID, UHD, UK, UTURN, UBEND, UYIELD = range(SLOT_COLUMNS)
 SLOTS = 16  # road users tracked at once (the nearest)
 HIDDEN = EGO_COLUMNS + SLOT_COLUMNS * SLOTS  # state column of the hidden-vehicle hypothesis
 MEMORY = 2.0  # [s] a user out of sight is still predicted this long
@@ -160,6 +161,7 @@ class TrafficModel:
         self.crab: float | None = CRAB if w.backend == "sumo" else None
         self.pull_away = w.backend == "sumo"  # pulling away through a conflict zone is not dwelling (users' SUMO nets)
         self.followers_stop = w.backend == "sumo"  # SUMO's drivers behind the ego brake for it (followers_braking)
+        self.exact_bodies = w.backend == "sumo"  # bodies meet and lead on the user's axes too (_pair_terms)
         self.lane_ahead: np.ndarray | None = None  # (L, K+1) the lanes' centres ahead (None: parallel), from s = lanes_at
         self.lanes_at = 0.0
         self.time_headway, self.headway_std = pref.time_headway, pref.headway_std
@@ -252,6 +254,7 @@ class TrafficModel:
         s[..., UX], s[..., UY], s[..., UVX], s[..., UVY], s[..., UHD] = (ux[..., 0], uy[..., 0], uvx[..., 0],
                                                                          uvy[..., 0], uh[..., 0])
         s[..., VALID] = np.maximum(s[..., VALID] - self.dt, 0.0)
+        s[..., UYIELD] = 0.0  # giving way is what the world says of a user seen now (condition sets it again)
         site = self._site_view(out)  # a seen pedestrian walks on; an unseen one stays at its site
         site[..., PX] += site[..., PVX] * self.dt
         site[..., PY] += site[..., PVY] * self.dt
@@ -300,7 +303,7 @@ class TrafficModel:
                 free = np.flatnonzero(~live & ~taken)
                 k = free[0] if free.size else int(np.argmin(np.where(taken, np.inf, s[0, :, VALID])))
             s[:, k] = [MEMORY, u.id, u.x, u.y, u.vx, u.vy, u.ax, u.length, u.width, u.heading, u.curvature, u.turn,
-                       u.bend_at]
+                       u.bend_at, float(u.gives_way)]
             taken[k] = True
             live[k] = True
         self._place_stop_lines(out, obs)
@@ -332,7 +335,7 @@ class TrafficModel:
             free = np.flatnonzero(s[0, :, VALID] <= 0.0)
             far = np.where(s[0, :, ID] <= -100.0, -np.inf, np.hypot(s[0, :, UX] - obs.x, s[0, :, UY] - obs.y))
             slot = free[0] if free.size else int(np.argmax(far))
-            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf, 0.0]
+            s[:, slot] = [self.dt, -(100.0 + k), x, y, 0.0, 0.0, 0.0, STOP_LINE_DEPTH, hi - lo, h, 0.0, np.inf, 0.0, 0.0]
             ahead = self.zones[self.zones[:, 1] > f.s + EGO_LENGTH / 2.0] if self.zones.shape[0] else self.zones
             self.stopping |= bool(ahead.shape[0] and line <= ahead[:, 1].min())  # in the way through the next zone
 
@@ -361,7 +364,7 @@ class TrafficModel:
             if not slot.size:
                 continue
             s[:, slot[0]] = [self.dt, phantom_id, obs.x + seen + EGO_LENGTH, centre, -limit, 0.0, 0.0, EGO_LENGTH,
-                             EGO_WIDTH, np.pi, 0.0, np.inf, 0.0]
+                             EGO_WIDTH, np.pi, 0.0, np.inf, 0.0, 0.0]
         particles[held] = sub
 
     def _place_cross_traffic(self, particles: np.ndarray, obs: Observation) -> None:
@@ -394,7 +397,7 @@ class TrafficModel:
                 if not slot.size:
                     break
                 s[:, slot[0]] = [self.dt, -(200.0 + j), x, y, v * np.cos(h), v * np.sin(h), 0.0, EGO_LENGTH, EGO_WIDTH,
-                                 h, kappa, np.inf, 0.0]
+                                 h, kappa, np.inf, 0.0, 0.0]
             particles[group] = sub
 
     def site_pedestrians(self, obs: Observation) -> dict[int, RoadUser]:
@@ -703,12 +706,17 @@ class TrafficModel:
         along its path: it may be slowing for its turn, not stopping (SUMO's cars slow to an
         internal lane's limit before they turn across the ego's path), so the driver does not
         take a gap in front of one on the strength of its braking.  (A car braking behind the ego
-        or ahead of it, or braking in a junction, is not: its braking is for what is in its way.)  preds:
+        or ahead of it, or braking in a junction, is not: its braking is for what is in its way.
+        Nor is one the world says gives way to the ego at the junction ahead and can still stop
+        before its line -- ``RoadUser.gives_way``, SUMO's right of way --: its braking is for the
+        ego, whose approach SUMO's drivers yield to; with a keep-speed copy a car on a minor road
+        slowing before its turn into the ego's road held the ego, on the priority road, back.)  preds:
         the paths (x, y, vx, vy, heading), each (P, S, H); slots (P, S, C), valid (P, S) -> the
         same with the copies appended along S."""
         crossing = np.cos(slots[..., UHD] - heading) < 0.5
         going = ((np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (slots[..., UAX] < 0.0)
-                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing & (slots[..., UBEND] > 0.0))  # (P, S)
+                 & (np.hypot(slots[..., UVX], slots[..., UVY]) > WALKING) & crossing & (slots[..., UBEND] > 0.0)
+                 & (slots[..., UYIELD] < 0.5))  # (P, S)
         pick = np.flatnonzero(going.any(axis=0))
         if not pick.size:
             return (*preds, slots, valid)
@@ -991,7 +999,8 @@ class TrafficModel:
                 continue
             take = (slice(None), group) if per_particle else (slice(0, 1), group)
             terms = self._pair_terms_compiled if self.compiled else self._pair_terms
-            parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take]))
+            parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take],
+                               self.exact_bodies))
         hit, impact, depth, gap = parts[0]
         for q in parts[1:]:  # (M, 1, H) with (M, P, H): broadcast
             hit, impact, depth, gap = hit | q[0], np.maximum(impact, q[1]), np.maximum(depth, q[2]), np.minimum(gap, q[3])
@@ -1005,24 +1014,28 @@ class TrafficModel:
         return collision - INTRUSION * depth**2 - 0.5 * (short / self.headway_std) ** 2
 
     @staticmethod
-    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid):
+    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
         """:meth:`_pair_terms` by its compiled twin :func:`traffic_kernel.pair_terms`."""
         shape = np.broadcast_shapes(*(np.shape(e) for e in ego))  # (M, Pe, H)
         xs, ys, hs, evx, evy = (np.ascontiguousarray(np.broadcast_to(e, shape), dtype=float) for e in ego)
         users = (np.ascontiguousarray(a, dtype=float) for a in (ux, uy, uvx, uvy, uh))
         return pair_terms(xs, ys, hs, evx, evy, *users, np.ascontiguousarray(slots[..., ULEN]),
                           np.ascontiguousarray(slots[..., UWID]), np.ascontiguousarray(valid), bool(np.all(hs == 0.0)),
-                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN)
+                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN, bool(exact))
 
     @staticmethod
-    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid):
+    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
         """Per (plan, particle, step), over the given users: any body overlap, the largest relative
         speed of an overlapping pair, the deepest clearance intrusion, and the body gap to the nearest
         vehicle ahead in the ego's lane moving its way (within 60 degrees of its heading) or standing
         -- a car crossing in front is a collision risk, not a leader to keep a time gap to.  Ego: road-frame (x, y, heading, vx, vy),
         each (M, 1, H); users (P', S', H).  Gaps are measured along and across the ego's body, the
         user's body projected on those axes (its half extents |cos| L/2 + |sin| W/2 and
-        |sin| L/2 + |cos| W/2 at the relative heading)."""
+        |sin| L/2 + |cos| W/2 at the relative heading).  With ``exact`` (SUMO: ``exact_bodies``) a
+        pair overlaps only if it does on the user's axes too, the ego's body projected on them
+        (the separating-axis test of two rectangles), and a user leads only if its lateral gap on
+        its own axes is within the margin too: in a tight turn the projection alone had a car
+        passing 0.9 m beside the ego overlap it, and one standing 1.3 m beside it lead it."""
         xs, ys, hs, evx, evy = (e[:, :, None, :] for e in ego)  # (M, 1, 1, H)
         length, width = slots[..., ULEN][..., None], slots[..., UWID][..., None]  # (P', S', 1)
         wx, wy = ux[None] - xs, uy[None] - ys  # (M, P', S', H)
@@ -1044,6 +1057,13 @@ class TrafficModel:
         gap_x = np.abs(dx) - (along + EGO_LENGTH) / 2.0  # body gaps along and across (< 0 overlapping)
         gap_y = np.abs(dy) - (across + EGO_WIDTH) / 2.0
         overlap = (gap_x < 0.0) & (gap_y < 0.0)
+        if exact and not np.all(hs == 0.0):  # SUMO: they overlap only if they do on the user's axes too
+            cu, su = np.cos(uh[None]), np.sin(uh[None])
+            qx, qy = cu * wx + su * wy, cu * wy - su * wx  # the ego's offset in the user's frame (sign aside)
+            ugap_y = np.abs(qy) - (rel_s * EGO_LENGTH + rel_c * EGO_WIDTH + width) / 2.0
+            overlap &= (np.abs(qx) - (rel_c * EGO_LENGTH + rel_s * EGO_WIDTH + length) / 2.0 < 0.0) & (ugap_y < 0.0)
+        else:
+            ugap_y = gap_y
         if not every:
             overlap &= v
         keep_gx = np.abs(dx) - (keep_x + EGO_LENGTH) / 2.0  # the gaps to the body kept clear of
@@ -1057,7 +1077,7 @@ class TrafficModel:
             rel = np.zeros(hit.shape)
         speed_u = np.hypot(uvx, uvy)[None]
         going_our_way = (fwd >= 0.5 * speed_u) | (speed_u < 0.5)  # within 60 degrees of our heading, or standing
-        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & going_our_way  # not oncoming, not crossing
+        ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & (ugap_y < LATERAL_MARGIN) & going_our_way  # not oncoming
         if not every:
             ahead &= v
             depth = np.where(v, depth, 0.0)

@@ -619,8 +619,13 @@ class TrafficModel:
         their own deceleration (Krauss; 4.5 m/s² and a 2.5 m gap by default), and the ego never
         goes back.  Predicted at its own speed instead, a car 12 m behind made every stop a
         rear-end collision and the ego ran a red light, and one 65 m behind pushed it out of the
-        lane its route turns from (SUMO's Ingolstadt net, a netgenerate grid).  A follower too
-        close or too fast to stop so keeps its prediction.  Slots (P, S, C), valid (P, S), ax
+        lane its route turns from (SUMO's Ingolstadt net, a netgenerate grid).  One already closer
+        than ``FOLLOW_GAP`` is predicted to stop halfway through the gap it has left: on a lane
+        SUMO stretches (the Ingolstadt net's 26.9 m for 20.2 m of shape) its cars keep their
+        minGap in lane units, and one stood 0.6-0.8 m behind the body of the ego waiting at a red
+        light, moving up each time the ego edged forward; predicted at its own speed it touched
+        the ego, and the ego pulled away through the red.  A
+        follower too fast to stop so keeps its prediction.  Slots (P, S, C), valid (P, S), ax
         (P, S) [m/s^2] -> ax with the followers' braking."""
         ids = slots[..., ID]
         vehicle = (np.maximum(slots[..., ULEN], slots[..., UWID]) > PEDESTRIAN_EXTENT) & valid & (ids >= 0.0)
@@ -629,11 +634,12 @@ class TrafficModel:
         sr = self.frame.to_frame_points(np.stack([slots[..., UX], slots[..., UY]], axis=-1)).reshape(slots.shape[:2] + (2,))
         along = np.cos(slots[..., UHD] - self.frame.to_world(sr[..., 0], 0.0)[2]) > np.cos(np.radians(30.0))
         s_ego, r_ego = float(particles[0, X]), float(particles[0, Y])
-        room = s_ego - sr[..., 0] - (EGO_LENGTH + slots[..., ULEN]) / 2.0 - FOLLOW_GAP  # [m] to stop in
+        gap = s_ego - sr[..., 0] - (EGO_LENGTH + slots[..., ULEN]) / 2.0  # [m] body gap along the route
+        room = np.maximum(gap - FOLLOW_GAP, 0.5 * gap)  # [m] to stop in: short of FOLLOW_GAP, or halfway when closer
         speed = np.hypot(slots[..., UVX], slots[..., UVY])
         need = speed * speed / (2.0 * np.maximum(room, 1e-6))  # [m/s^2] to stop there
         follows = (vehicle & along & (np.abs(sr[..., 1] - r_ego) < self.lane_width / 2.0) & (room > 0.0)
-                   & (speed > WALKING) & (need <= FOLLOWER_DECEL))
+                   & ((speed > WALKING) | (ax > 0.0)) & (need <= FOLLOWER_DECEL))  # moving, or setting off
         return np.where(follows, np.minimum(ax, -need), ax)
 
     def user_paths(self, particles: np.ndarray, h: int, contingent: bool):
@@ -1000,7 +1006,7 @@ class TrafficModel:
             take = (slice(None), group) if per_particle else (slice(0, 1), group)
             terms = self._pair_terms_compiled if self.compiled else self._pair_terms
             parts.append(terms(ego, ux[take], uy[take], uvx[take], uvy[take], uh[take], slots[take], valid[take],
-                               self.exact_bodies))
+                               self.exact_bodies, not self.followers_stop))
         hit, impact, depth, gap = parts[0]
         for q in parts[1:]:  # (M, 1, H) with (M, P, H): broadcast
             hit, impact, depth, gap = hit | q[0], np.maximum(impact, q[1]), np.maximum(depth, q[2]), np.minimum(gap, q[3])
@@ -1014,17 +1020,18 @@ class TrafficModel:
         return collision - INTRUSION * depth**2 - 0.5 * (short / self.headway_std) ** 2
 
     @staticmethod
-    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
+    def _pair_terms_compiled(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False, rear_clearance=True):
         """:meth:`_pair_terms` by its compiled twin :func:`traffic_kernel.pair_terms`."""
         shape = np.broadcast_shapes(*(np.shape(e) for e in ego))  # (M, Pe, H)
         xs, ys, hs, evx, evy = (np.ascontiguousarray(np.broadcast_to(e, shape), dtype=float) for e in ego)
         users = (np.ascontiguousarray(a, dtype=float) for a in (ux, uy, uvx, uvy, uh))
         return pair_terms(xs, ys, hs, evx, evy, *users, np.ascontiguousarray(slots[..., ULEN]),
                           np.ascontiguousarray(slots[..., UWID]), np.ascontiguousarray(valid), bool(np.all(hs == 0.0)),
-                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN, bool(exact))
+                          EGO_LENGTH, EGO_WIDTH, PASSING_TIME, CLEARANCE[0], CLEARANCE[1], LATERAL_MARGIN, bool(exact),
+                          bool(rear_clearance))
 
     @staticmethod
-    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False):
+    def _pair_terms(ego, ux, uy, uvx, uvy, uh, slots, valid, exact=False, rear_clearance=True):
         """Per (plan, particle, step), over the given users: any body overlap, the largest relative
         speed of an overlapping pair, the deepest clearance intrusion, and the body gap to the nearest
         vehicle ahead in the ego's lane moving its way (within 60 degrees of its heading) or standing
@@ -1035,7 +1042,12 @@ class TrafficModel:
         pair overlaps only if it does on the user's axes too, the ego's body projected on them
         (the separating-axis test of two rectangles), and a user leads only if its lateral gap on
         its own axes is within the margin too: in a tight turn the projection alone had a car
-        passing 0.9 m beside the ego overlap it, and one standing 1.3 m beside it lead it."""
+        passing 0.9 m beside the ego overlap it, and one standing 1.3 m beside it lead it.
+        Without ``rear_clearance`` (SUMO: ``followers_stop``, its drivers keep their own gap) a
+        follower -- a user whose centre is behind the ego's rear, in its lane band, going its way
+        or standing -- intrudes no clearance (its overlap still counts): one standing 0.6 m
+        behind the ego at a red light made every plan but fleeing through the red cost 32 nats a
+        step."""
         xs, ys, hs, evx, evy = (e[:, :, None, :] for e in ego)  # (M, 1, 1, H)
         length, width = slots[..., ULEN][..., None], slots[..., UWID][..., None]  # (P', S', 1)
         wx, wy = ux[None] - xs, uy[None] - ys  # (M, P', S', H)
@@ -1078,6 +1090,8 @@ class TrafficModel:
         speed_u = np.hypot(uvx, uvy)[None]
         going_our_way = (fwd >= 0.5 * speed_u) | (speed_u < 0.5)  # within 60 degrees of our heading, or standing
         ahead = (dx > 0.0) & (gap_y < LATERAL_MARGIN) & (ugap_y < LATERAL_MARGIN) & going_our_way  # not oncoming
+        if not rear_clearance:  # a follower in the ego's lane keeps its own clearance
+            depth = np.where((dx < -EGO_LENGTH / 2.0) & (gap_y < LATERAL_MARGIN) & going_our_way, 0.0, depth)
         if not every:
             ahead &= v
             depth = np.where(v, depth, 0.0)

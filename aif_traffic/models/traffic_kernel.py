@@ -85,7 +85,7 @@ def site_paths(x0, vx0, y0, vy0, plans, branch_of, dt, targets, present, null, f
 
 @kernel
 def pair_terms(xs, ys, hs, evx, evy, ux, uy, uvx, uvy, uh, length, width, valid, straight, ego_length, ego_width,
-               passing_time, clearance_x, clearance_y, lateral_margin, exact=False):
+               passing_time, clearance_x, clearance_y, lateral_margin, exact=False, rear_clearance=True):
     """:meth:`TrafficModel._pair_terms` as one loop over (plan, particle, step, user), operation
     for operation (the trigonometry aside: numba's libm against numpy's vector routines, which
     may differ in the last bit), without the (M, P, S, H) temporaries.
@@ -163,6 +163,8 @@ def pair_terms(xs, ys, hs, evx, evy, ux, uy, uvx, uvy, uh, length, width, valid,
                     keep_gx = abs(dx) - (keep_x + ego_length) / 2.0
                     keep_gy = abs(dy) - (keep_y + ego_width) / 2.0
                     d = min(max(1.0 - max(keep_gx / clearance_x, keep_gy / clearance_y), 0.0), 1.0)
+                    if not rear_clearance and dx < -ego_length / 2.0 and gap_y < lateral_margin and going_our_way:
+                        d = 0.0  # a follower in the ego's lane keeps its own clearance
                     deepest = max(deepest, d)
                     if dx > 0.0 and gap_y < lateral_margin and ugap_y < lateral_margin and going_our_way:
                         nearest = min(nearest, gap_x)

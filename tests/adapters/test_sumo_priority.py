@@ -49,7 +49,7 @@ EDGES = "<edges>" + "".join(
 
 def _run(folder: Path, flag: bool, monkeypatch) -> dict:
     """The ego (the traffic model's defaults) drives east on the priority road from 30 m before
-    its stop line at 10 m/s; a SUMO car starts 40 m before the minor road's line at 10 m/s and
+    its stop line at 10 m/s; a SUMO car starts 38 m before the minor road's line at 10 m/s and
     turns right into the ego's street.  ``flag`` False: the world says no one gives way (as before
     RoadUser.gives_way).  -> the ego's lowest speed [m/s], the steps at which the ego and the car
     entered the junction, whether the ego touched anything, and whether the car was ever flagged."""
@@ -68,7 +68,7 @@ def _run(folder: Path, flag: bool, monkeypatch) -> dict:
         obs = world.reset(0)
         tr = world.traci
         tr.route.add("turn", ["SC", "CE"])
-        tr.vehicle.add("car", "turn", depart="now", departPos=str(tr.lane.getLength("SC_0") - 40.0), departSpeed="10")
+        tr.vehicle.add("car", "turn", depart="now", departPos=str(tr.lane.getLength("SC_0") - 38.0), departSpeed="10")
         agent.reset(obs)
         low, ego_in, car_in, flagged = obs.speed, None, None, False
         for k in range(scenario.steps):
@@ -87,8 +87,10 @@ def _run(folder: Path, flag: bool, monkeypatch) -> dict:
 def test_the_ego_on_the_priority_road_goes_before_a_car_slowing_to_turn_in_from_the_minor_road(tmp_path, monkeypatch):
     """Told that the braking car gives way (it can still stop, its link yields to the ego's), the
     driver keeps its speed (above 6 m/s) and enters the junction before it, without contact: SUMO's
-    car stops for it.  Without the flag the car's keep-speed copy held the ego back to 2.4 m/s
-    (measured) -- and SUMO's car, yielding to the ego's approach, stopped too: both waited."""
+    car stops for it.  Without the flag the car's keep-speed copy held the ego back to 3.3 m/s
+    (measured; 7.8 m/s with it) -- and SUMO's car, yielding to the ego's approach, stopped too:
+    both waited.  (The car starts 38 m before its line: from 40 m its keep-speed copy reached
+    the ego's street just behind the ego, a follower that keeps its own clearance on SUMO.)"""
     (tmp_path / "x.nod.xml").write_text(NODES)
     (tmp_path / "x.edg.xml").write_text(EDGES)
     subprocess.run([str(BIN / "netconvert"), "-n", "x.nod.xml", "-e", "x.edg.xml", "-o", "x.net.xml",

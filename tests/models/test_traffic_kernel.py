@@ -34,13 +34,16 @@ def random_scene(rng, pe: int, pu: int, straight: bool, m: int = 48, s: int = 9,
     return ego, (ux, uy, uvx, uvy, uh), slots, rng.random((pu, s)) > 0.2
 
 
-@pytest.mark.parametrize("exact", [False, True], ids=["projected", "exact"])
+@pytest.mark.parametrize("exact, rear", [(False, True), (True, True), (True, False)],
+                         ids=["projected", "exact", "exact-no-rear-clearance"])
 @pytest.mark.parametrize("straight", [True, False], ids=["straight", "turning"])
 @pytest.mark.parametrize("pe, pu", [(1, 1), (1, 4), (4, 1), (4, 4)])
-def test_compiled_pair_terms_match_the_numpy_reference(straight, pe, pu, exact):
+def test_compiled_pair_terms_match_the_numpy_reference(straight, pe, pu, exact, rear):
     ego, users, slots, valid = random_scene(np.random.default_rng(7 * pe + pu), pe, pu, straight)
-    reference = TrafficModel._pair_terms(ego, *users, slots, valid, exact)
-    compiled = TrafficModel._pair_terms_compiled(ego, *users, slots, valid, exact)
+    reference = TrafficModel._pair_terms(ego, *users, slots, valid, exact, rear)
+    compiled = TrafficModel._pair_terms_compiled(ego, *users, slots, valid, exact, rear)
+    if not rear:  # the followers' clearance left out somewhere
+        assert (reference[2] < TrafficModel._pair_terms(ego, *users, slots, valid, exact, True)[2]).any()
     assert reference[0].any() and not reference[0].all()  # some steps overlap, not all
     assert np.isfinite(reference[3]).any() and np.isinf(reference[3]).any()  # some with a leader, some without
     for a, b in zip(reference, compiled):

@@ -127,3 +127,35 @@ def test_on_sumo_the_driver_stops_at_a_red_line_with_a_car_close_behind_it():
         gaps.append(s - sf - EGO_LENGTH)
     assert v < 0.2 and s + EGO_LENGTH / 2.0 < 80.0  # stopped before the line
     assert min(gaps) > 0.0  # and the follower stopped behind it
+
+
+def test_on_sumo_a_follower_closer_than_its_min_gap_does_not_push_the_ego_through_the_red():
+    """SUMO's Ingolstadt net (route B, seed 1): the ego stands before a red line on a lane SUMO
+    stretches (26.9 m long in the net, 20.2 m of shape), and a SUMO car keeping its 2.5 m minGap
+    in lane units behind it stands 0.6-0.8 m behind its body, moving up a little each time the
+    ego edges forward.  Predicted at its own speed and acceleration it touched the ego, and the
+    ego pulled away through the red; a follower already closer than FOLLOW_GAP is predicted to
+    stop halfway through the gap it has left, and the ego stays before the line."""
+    from aif_traffic.records import RoadUser
+
+    scenario = scenario_from_dict({"name": "creeper", "model": "traffic", "duration": 4.0, "world": {"backend": "sumo"}})
+    agent = make_agent(scenario, 0)
+    s, v = 80.0 - 2.6 - EGO_LENGTH / 2.0, 0.0  # front 2.6 m before the red line at 80 m
+    sf, vf, af = s - EGO_LENGTH - 0.8, 0.2, 0.4  # the follower's centre: its front 0.8 m behind the ego's rear
+
+    def observe():
+        x, y, _ = FRAME.to_world(sf, 0.0)
+        car = RoadUser(id=7, kind="car", x=float(x), y=float(y), heading=0.0, vx=vf, vy=0.0, ax=af, length=5.0,
+                       width=1.8)
+        return dataclasses.replace(_observe(s, v, [[80.0, 1.0]]), road_users=(car,))
+
+    agent.reset(observe())
+    for _ in range(30):  # 6 s; the follower closes up to 0.6 m behind the ego, taking 1 s over its gap
+        action, _ = agent.act(observe())
+        v_new = max(v + action.acceleration * 0.2, 0.0)
+        s, v = s + 0.5 * (v + v_new) * 0.2, v_new
+        gap = s - sf - EGO_LENGTH
+        vf_new = min(vf + 0.8 * 0.2, max(gap - 0.6, 0.0) / 1.0)
+        sf, vf, af = sf + 0.5 * (vf + vf_new) * 0.2, vf_new, (vf_new - vf) / 0.2
+        assert s + EGO_LENGTH / 2.0 < 80.0  # never past the red line
+    assert v < 0.2 and s + EGO_LENGTH / 2.0 > 77.0  # at rest before the line

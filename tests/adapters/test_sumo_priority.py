@@ -39,12 +39,9 @@ def test_a_car_gives_way_on_its_minor_link_while_it_can_still_stop():
 pytest.importorskip("libsumo")
 sumo = pytest.importorskip("sumo")
 BIN = Path(sumo.SUMO_HOME) / "bin"
-NODES = ('<nodes><node id="W" x="-150" y="0"/><node id="E" x="150" y="0"/><node id="S" x="0" y="-150"/>'
-         '<node id="N" x="0" y="150"/><node id="C" x="0" y="0" type="priority"/></nodes>')
-EDGES = "<edges>" + "".join(
-    f'<edge id="{a}{b}" from="{a}" to="{b}" priority="{p}" numLanes="1" speed="13.89"/>'
-    for a, b, p in [("W", "C", 3), ("C", "E", 3), ("E", "C", 3), ("C", "W", 3),  # the priority road, west-east
-                    ("S", "C", 1), ("C", "N", 1), ("N", "C", 1), ("C", "S", 1)]) + "</edges>"
+from tests.adapters.test_sumo_approaches import EDGES, NODES as CROSS  # noqa: E402 - the same cross junction
+
+NODES = CROSS.format(kind="priority")
 
 
 def _run(folder: Path, flag: bool, monkeypatch) -> dict:

@@ -444,6 +444,18 @@ def lane_turn_left(net, lane_id: str, position: float, cache: dict) -> float:
     return 0.0 if s is None else float(abs(heading[-1] - np.interp(position * scale, s, heading)))
 
 
+def lane_rest_curvature(net, lane_id: str, position: float, cache: dict) -> float:
+    """Mean curvature [1/m] (+ left) of a SUMO lane from lane position ``position`` [m] to its end:
+    its heading change there over the length left (0 on a straight lane, an unknown one, or at its
+    end)."""
+    s, _, scale, heading = _lane_profile(net, lane_id, cache)
+    if s is None:
+        return 0.0
+    at = min(max(position * scale, 0.0), float(s[-1]))
+    left = float(s[-1]) - at
+    return float(heading[-1] - np.interp(at, s, heading)) / left if left > 1e-6 else 0.0
+
+
 def lane_bend(net, lane_id: str, cache: dict, position: float = 0.0) -> tuple[float, float]:
     """(mean curvature [1/m] (+ left), how far it turns [rad]) of a junction's turn from lane
     position ``position`` [m] of its internal lane ``lane_id`` to the turn's end: that lane and the

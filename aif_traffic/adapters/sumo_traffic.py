@@ -65,8 +65,9 @@ from aif_traffic.adapters.sumo_lights import RedLightRuns, light_states
 from aif_traffic.adapters.sumo_net import RoadFrame, check_passenger_route, find_config, read_net, route_edges, route_ids
 from aif_traffic.adapters.sumo_options import ParsedOption, SumoRun, parse_options
 from aif_traffic.adapters.sumo_priority import approach_lanes, gives_way_to_ego
-from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_ahead, lane_bend, lane_curvature, lane_turn_left,
-                                             lanes_beside, lanes_end, link_turn, route_lane)
+from aif_traffic.adapters.sumo_route import (SumoRoute, build_route, lane_ahead, lane_bend, lane_curvature,
+                                             lane_rest_curvature, lane_turn_left, lanes_beside, lanes_end, link_turn,
+                                             route_lane)
 from aif_traffic.adapters.sumo_users import SENSOR_RANGE, SumoRoadUsers, SumoUser
 from aif_traffic.kinematics import step_car_mass
 from aif_traffic.records import LANE_AHEAD_STEP, Action, GroundTruth, Observation, RoadUser
@@ -362,7 +363,10 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
     def _bend(self, u: SumoUser) -> tuple[float, float, float]:
         """The bend a road user is predicted along: (curvature [1/m], turn [rad], bend_at [m]).  On a
         lane that still bends, that lane's (at its position, to its end; bend_at 0; a vehicle in a
-        junction: the mean curvature of the rest of its turn).  A vehicle on
+        junction: the mean curvature of the rest of its turn; a vehicle on a lane that bends
+        further on: the mean curvature of the lane's rest where that is the larger -- on SUMO's
+        Ingolstadt net a car in the left lane of a road bending ahead, straight where it was,
+        was predicted straight on into the ego's lane, and the ego swerved 1.2 m).  A vehicle on
         a straight lane approaching a junction turn -- the next link of its route, the turn its
         blinker and its lane's arrows show -- gets the turn's (:func:`sumo_route.link_turn`: the angle
         between its lane and the one it turns into, over the link's internal lanes), beginning
@@ -378,6 +382,9 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             centre = max(u.position - float(u.box[0, 2]) / 2.0, 0.0)
             kappa, angle = lane_bend(self.net, u.lane, self._curvatures, centre)
             return kappa, angle, 0.0
+        if u.key.startswith("vehicle:") and u.lane and turn > STRAIGHT:  # a bend ahead on its own lane
+            rest = lane_rest_curvature(self.net, u.lane, u.position, self._curvatures)
+            return (rest if abs(rest) > abs(curvature) else curvature), turn, 0.0
         if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
             return curvature, turn, 0.0
         link = self._next_link(u)

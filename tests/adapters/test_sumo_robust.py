@@ -221,3 +221,32 @@ def test_a_car_that_changes_lanes_at_once_is_not_swept_across_the_ego(monkeypatc
     assert world._first_touching_frame(ego_end, onto) == 1.0
     world._last_bodies = {"car": body_box(1.0, 2.6, 4.5, 1.8)}
     assert world._first_touching_frame(ego_end, {"car": body_box(1.5, 1.8, 4.5, 1.8)}) is not None
+
+
+def test_a_car_before_a_bend_of_its_own_lane_is_predicted_along_the_bend(tmp_path):
+    """A two-lane road straight for 60 m, then bending left by 0.5 rad: a car on its straight part
+    (local curvature 0) is told the mean curvature of its lane's rest (the bend's heading change
+    over the length left), not 0 -- on SUMO's Ingolstadt net a car in the left lane before a bend,
+    predicted straight on, cut into the ego's lane in its prediction and the ego swerved 1.2 m."""
+    from aif_traffic.adapters.sumo_route import lane_curvature, lane_rest_curvature
+    from aif_traffic.adapters.sumo_traffic import SumoTrafficWorld
+    from aif_traffic.adapters.sumo_users import SumoUser
+
+    (tmp_path / "b.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="110" y="25"/></nodes>')
+    (tmp_path / "b.edg.xml").write_text('<edges><edge id="AB" from="A" to="B" numLanes="2" speed="13.89" '
+                                        'shape="0,0 60,0 75,1.9 90,7.5 110,25"/></edges>')
+    subprocess.run([str(BIN / "netconvert"), "-n", "b.nod.xml", "-e", "b.edg.xml", "-o", "b.net.xml",
+                    "--offset.disable-normalization", "true"], cwd=tmp_path, check=True, capture_output=True)
+    net = read_net(tmp_path / "b.net.xml", internal=True)
+    cache: dict = {}
+    lane = net.getLane("AB_1")
+    rest = lane_rest_curvature(net, "AB_1", 10.0, cache)
+    turned = np.arctan2(25.0 - 7.5, 110.0 - 90.0)  # the last segment's heading: the bend's heading change
+    assert lane_curvature(net, "AB_1", 10.0, cache) == pytest.approx(0.0, abs=1e-3)
+    assert rest == pytest.approx(turned / (lane.getLength() - 10.0), rel=0.25) and rest > 0.0
+    assert lane_rest_curvature(net, "AB_1", lane.getLength(), cache) == 0.0
+    world = SumoTrafficWorld.__new__(SumoTrafficWorld)  # _bend reads only the net, its cache and the links
+    world.net, world._curvatures, world._links = net, cache, {}
+    box = np.array([[12.0, 1.6, 5.0, 1.8, 0.0]])
+    kappa, turn, bend_at = world._bend(SumoUser("vehicle:car", 1, "car", box, 12.0, "AB_1", 14.5))
+    assert kappa == pytest.approx(lane_rest_curvature(net, "AB_1", 14.5, cache)) and turn > 0.3 and bend_at == 0.0

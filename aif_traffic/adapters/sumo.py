@@ -298,9 +298,7 @@ class SumoWorld(ABC):
         tr, keep = self.traci, self.road.keep_route
         x, y, heading, speed = self._pose()
         if not self._arrived and x + EGO_LENGTH / 2.0 > self.route.x_range[1]:
-            self._arrived = True
-            tr.vehicle.remove(EGO)
-            log.info("the ego reached the end of its route at t = %.1f s and left the network", self.t)
+            self._leave_sumo()
         if not self._arrived:
             fx, fy, angle = self.road.front(x, y, heading, EGO_LENGTH)
             tr.vehicle.moveToXY(EGO, "", 0, fx, fy, angle, keepRoute=keep)
@@ -309,6 +307,12 @@ class SumoWorld(ABC):
             fx, fy, angle = self.road.front(o.x, o.y, o.heading, o.length)
             tr.vehicle.moveToXY(vid, "", 0, fx, fy, angle, keepRoute=keep)
             tr.vehicle.setSpeed(vid, 0.0)
+
+    def _leave_sumo(self) -> None:
+        """The ego has arrived at its route's end: SUMO no longer has it (as a SUMO vehicle arriving)."""
+        self._arrived = True
+        self.traci.vehicle.remove(EGO)
+        log.info("the ego reached the end of its route at t = %.1f s and left SUMO", self.t)
 
     def step(self, action: Action) -> Observation:
         tr = self.traci

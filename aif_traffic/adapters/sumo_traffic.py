@@ -289,9 +289,7 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
         if self._arrived:
             return
         if self.state[0] + EGO_LENGTH / 2.0 >= self.route.end - ARRIVAL_GAP:
-            self._arrived = True
-            self.traci.vehicle.remove(EGO)
-            log.info("the ego arrived at the end of its route at t = %.1f s and left SUMO", self.t)
+            self._leave_sumo()
             return
         x, y, heading, speed = self._pose()
         fx, fy = x + EGO_LENGTH / 2.0 * math.cos(heading), y + EGO_LENGTH / 2.0 * math.sin(heading)
@@ -382,11 +380,11 @@ class SumoTrafficWorld(SumoRoadUsers, SumoWorld):
             centre = max(u.position - float(u.box[0, 2]) / 2.0, 0.0)
             kappa, angle = lane_bend(self.net, u.lane, self._curvatures, centre)
             return kappa, angle, 0.0
-        if u.key.startswith("vehicle:") and u.lane and turn > STRAIGHT:  # a bend ahead on its own lane
+        if not u.key.startswith("vehicle:") or not u.lane:
+            return curvature, turn, 0.0
+        if turn > STRAIGHT:  # its own lane still bends: the stronger of its curvature here and its rest's mean
             rest = lane_rest_curvature(self.net, u.lane, u.position, self._curvatures)
             return (rest if abs(rest) > abs(curvature) else curvature), turn, 0.0
-        if not u.key.startswith("vehicle:") or not u.lane or turn > STRAIGHT:
-            return curvature, turn, 0.0
         link = self._next_link(u)
         kappa, angle = link_turn(self.net, u.lane, link[4], link[0], self._curvatures) if link[4] else (0.0, 0.0)
         if angle <= STRAIGHT:
